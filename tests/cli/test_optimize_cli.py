@@ -160,3 +160,33 @@ def test_rhino_position_study_ranks_theta4_first_and_widens_theta5(capsys, tmp_p
     assert data["ranking"]["anova_rank"]["theta5"] == 5 and data["ranking"]["sobol_rank"]["theta5"] == 5
     assert data["tolerances"]["theta5"] == pytest.approx(0.2) and "theta5" in data["widenable"]
     assert data["widening_limits"]["theta5"] is None  # no limit (JSON null for infinity)
+
+
+def test_auto_with_bounds_and_no_grades_searches_within_the_bounds(tmp_path, capsys):
+    study = _variant(tmp_path, **{'method = "continuous"': 'method = "auto"'})
+    code, out, err = _run(capsys, "optimize", str(study), "--format", "json")
+    assert code == 0, err
+    data = json.loads(out)
+    # The continuous optimum of the example (the grade corners cost 22.0).
+    assert data["method"] == "continuous"
+    assert data["cost"] == pytest.approx(21.58, abs=0.005)
+
+
+def test_auto_says_when_it_searched_the_grades_only(tmp_path, capsys):
+    study = _variant(
+        tmp_path,
+        **{
+            'method = "continuous"': 'method = "auto"',
+            "b = 0.6\nbounds = [0.02, 1.0]\n\n[optimize.costs.theta2]": "b = 0.6\ngrades = [0.15, 0.3]\n"
+            "bounds = [0.02, 1.0]\n\n[optimize.costs.theta2]",
+        },
+    )
+    text = study.read_text(encoding="utf-8")
+    text = text.replace(
+        '[optimize.costs.a1]\nmodel = "reciprocal"\na = 2.0\nb = 0.03\nbounds = [0.005, 0.1]',
+        '[optimize.costs.a1]\nmodel = "table"\ntolerances = [0.015, 0.03]\ncosts = [4.0, 3.0]',
+    )
+    study.write_text(text, encoding="utf-8")
+    code, out, err = _run(capsys, "optimize", str(study))
+    assert code == 0, err
+    assert "method: exhaustive over the grades only (" in out

@@ -122,12 +122,20 @@ def optimization_document(result: OptimizationResult) -> dict[str, Any]:
 _POSE_AGGREGATE = {"worst": "worst over poses", "mean": "mean over poses"}
 
 
+def _method_text(result: OptimizationResult) -> str:
+    allocation = result.allocation
+    if allocation.method == "continuous":
+        return f"continuous ({allocation.evaluated} tolerance sets evaluated)"
+    # Say plainly that only the grades were searched: nothing between them was tried.
+    return f"exhaustive over the grades only ({allocation.evaluated} tolerance sets evaluated)"
+
+
 def optimization_text(result: OptimizationResult, data: dict[str, Any]) -> str:
     """Target, method, the tolerance table, cost, S/N (first order and Monte Carlo), Pareto front, Sobol, ranking."""
     allocation = result.allocation
     lines = [
         f"target: {_target_text(result)}",
-        f"method: {allocation.method} ({allocation.evaluated} tolerance sets evaluated)",
+        f"method: {_method_text(result)}",
         "",
         f"{'factor':<10} {'name':<8} {'tolerance':>12} {'unit':<5} {'share':>7} {'widen to':>12}  widenable",
     ]

@@ -12,7 +12,8 @@ Example (tolerances in user units: degrees for angles, the robot's length unit f
     model = "reciprocal"           # cost = a + b / t
     a = 1.0
     b = 0.5
-    grades = [0.05, 0.1, 0.2, 0.3] # optional: discrete tolerances (default: the factor's candidate tolerances)
+    grades = [0.05, 0.1, 0.2, 0.3] # optional: discrete tolerances (default: the factor's candidate tolerances,
+                                   # except that "auto" searches bounds without grades continuously)
     bounds = [0.01, 0.5]           # optional: continuous range (default: the range of the grades)
 
     [optimize.costs.theta2]
@@ -288,6 +289,9 @@ class OptimizeSection(BaseModel):
                 f"{origin}: optimize.costs has no cost model for factor {missing[0]}; "
                 f"every factor needs one ({', '.join(factor_names)})"
             )
+        # With method "auto", a factor given bounds and no grades is searched continuously within its bounds; its
+        # candidate tolerances become grades only when a grade table elsewhere rules a continuous search out.
+        continuous_possible = not any(isinstance(self.costs[name], TableCostEntry) for name in factor_names)
         result = []
         for name in factor_names:
             entry = self.costs[name]
@@ -299,7 +303,12 @@ class OptimizeSection(BaseModel):
             if isinstance(entry, TableCostEntry):
                 result.append(FactorCost(name=name, model=model))
                 continue
-            grades_user = entry.grades if entry.grades is not None else sorted(set(candidate_tolerances[name]))
+            if entry.grades is not None:
+                grades_user = list(entry.grades)
+            elif self.method == "auto" and entry.bounds is not None and continuous_possible:
+                grades_user = []
+            else:
+                grades_user = sorted(set(candidate_tolerances[name]))
             grades = [value * scale for value in grades_user]
             if entry.bounds is not None:
                 bounds = (entry.bounds[0] * scale, entry.bounds[1] * scale)
