@@ -58,7 +58,29 @@ def test_unreadable_files(tmp_path):
         read_measurements(tmp_path / "missing.csv")
     path = tmp_path / "binary.csv"
     path.write_bytes(b"\xff\xfe\x00")
-    with pytest.raises(DataFileError, match="cannot read the file"):
+    with pytest.raises(DataFileError, match="is a binary file, not a measured-data CSV"):
+        read_measurements(path)
+
+
+def test_a_latin1_file_is_refused_with_the_byte_position(tmp_path):
+    path = _write(tmp_path, "")
+    path.write_bytes("y1,y2\n1.0,2.0\n3.0,caf\xe9\n".encode("latin-1"))
+    with pytest.raises(DataFileError, match=r"is not UTF-8 text \(byte 21: b'\\xe9'\)"):
+        read_measurements(path)
+
+
+def test_a_byte_order_mark_before_a_header_less_file_is_ignored(tmp_path):
+    path = _write(tmp_path, "")
+    path.write_bytes(b"\xef\xbb\xbf1.0,2.0\n3.0,4.0\n")
+    measurements = read_measurements(path)
+    assert measurements.header is None
+    assert measurements.values.tolist() == [[1.0, 2.0], [3.0, 4.0]]
+
+
+@pytest.mark.parametrize("cell", ["1_0", "0x1", "1e999"])
+def test_a_cell_is_parsed_strictly(tmp_path, cell):
+    path = _write(tmp_path, f"1.0,2.0\n3.0,{cell}\n")
+    with pytest.raises(DataFileError, match=r"line 2: column 2: .* is not a (finite )?number"):
         read_measurements(path)
 
 

@@ -154,10 +154,10 @@ def _write(directory: Path, name: str, text: str) -> Path:
         ("folder.toml", "Is a directory"),
         ("missing.toml", "No such file or directory"),
         ("loop_a.toml", "Too many levels of symbolic links"),
-        ("/dev/null", "name: is required"),
-        # An unbounded read of /dev/zero used to end in MemoryError (or exhaust the machine's memory).
-        ("/dev/zero", "larger than 16 MiB, not a robot description"),
-        ("/dev/urandom", "larger than 16 MiB"),
+        # Devices never end (an unbounded read of /dev/zero used to end in MemoryError): only regular files are read.
+        ("/dev/null", "is a character device, not a regular file"),
+        ("/dev/zero", "is a character device, not a regular file"),
+        ("/dev/urandom", "is a character device, not a regular file"),
     ],
 )
 def test_robots_show_bad_robot(work, capsys, target, fragment):
@@ -170,7 +170,7 @@ def test_robots_show_bad_robot(work, capsys, target, fragment):
 )
 def test_robot_file_bad_number(work, capsys, value, fragment):
     path = _write(work, "robot.toml", ROBOT.format(a=value))
-    assert_one_line_error(capsys, ["robots", "show", path], "links[0].a", fragment, directory=work)
+    assert_one_line_error(capsys, ["robots", "show", path], "links[1].a", fragment, directory=work)
 
 
 def test_robots_without_action_is_one_line(work, capsys):
@@ -180,8 +180,6 @@ def test_robots_without_action_is_one_line(work, capsys):
 @pytest.mark.parametrize(
     ("joints", "fragment"),
     [
-        (["nan", "0"], "joint values must be finite numbers; got nan"),
-        (["inf", "0"], "joint values must be finite numbers; got inf"),
         (["0"], "has 2 joints; --joints-deg got 1 values"),
         (["720", "0"], "joint 1 of robot 'planar2': --joints-deg value 720.0 is outside its limits [-180, 180] deg"),
         (["0", "-180.5"], "joint 2"),
@@ -233,8 +231,8 @@ def test_arrays_bad_input(work, capsys, argv, fragment):
 
 CSV_CASES = {
     "empty": (b"", "empty file"),
-    "binary": (bytes(range(256)), "cannot read the file"),
-    "utf16": ("1,2\n3,4\n".encode("utf-16"), "cannot read the file"),
+    "binary": (bytes(range(256)), "is a binary file, not a measured-data CSV"),
+    "utf16": ("1,2\n3,4\n".encode("utf-16"), "is a binary file, not a measured-data CSV"),
     "nan": (b"1,2\n3,nan\n5,6\n7,8\n", "'nan' is not a finite number"),
     "inf": (b"1,2\n3,inf\n5,6\n7,8\n", "'inf' is not a finite number"),
     "ragged": (b"1,2\n3\n5,6\n7,8\n", "line 2: 1 cells, expected 2"),
@@ -264,7 +262,7 @@ def test_analyze_bad_csv(work, capsys, case):
         ("missing.csv", "No such file"),
         ("folder.toml", "Is a directory"),
         ("loop_a.toml", "Too many levels"),
-        ("/dev/zero", "larger than 64 MiB"),
+        ("/dev/zero", "is a character device, not a regular file"),
     ],
 )
 def test_analyze_unreadable_data(work, capsys, target, fragment):
@@ -300,11 +298,9 @@ def test_analyze_larger_the_better_needs_positive_values(work, capsys, content):
         (["--array", "L4", "--factors", "A,B", "--interactions", "AxZ"], "factors: A, B"),
         (["--array", "L4", "--factors", "A,B,C", "--interactions", "AxB"], "aliased"),
         (["--array", "L4", "--factors", "A,B", "--pool", "A,B"], "every term would be pooled"),
-        (["--array", "L4", "--factors", "A,B", "--alpha", "nan"], "alpha nan: expected a number strictly between"),
         (["--array", "L4", "--factors", "A,B", "--alpha", "0"], "alpha 0.0"),
         (["--array", "L4", "--factors", "A,B", "--alpha", "1"], "alpha 1.0"),
         (["--array", "L4", "--factors", "A,B", "--alpha", "-0.05"], "alpha -0.05"),
-        (["--array", "L4", "--factors", "A,B", "--alpha", "inf"], "alpha inf"),
     ],
 )
 def test_analyze_bad_flags(work, capsys, flags, fragment):
@@ -324,7 +320,7 @@ def test_analyze_bad_flags(work, capsys, flags, fragment):
         ("loop_a.toml", "Too many levels of symbolic links"),
         ("empty.toml", "is empty"),
         ("binary.toml", "is a binary file"),
-        ("/dev/null", "is empty"),
+        ("/dev/null", "is a character device, not a regular file"),
     ],
 )
 def test_study_file_unreadable(work, capsys, command, target, fragment):
@@ -345,7 +341,7 @@ STUDY_EDITS = {
             f'[[robot.inline.links]]\njoint = "revolute"\nd = 0\na = {BIG_INTEGER}\nalpha_deg = 0\n'
             '[[robot.inline.links]]\njoint = "revolute"\nd = 0\na = 1\nalpha_deg = 0\n',
         ),
-        "links[0].a: expected a finite number, got an integer of 401 digits",
+        "robot.inline.links[1].a: expected a finite number, got an integer of 401 digits",
     ),
     # A target at 1e308 used to overflow the solver's residuals (scipy ValueError).
     "target far beyond reach": (
@@ -479,7 +475,7 @@ API_CASES = {
     "robot_from_mapping huge int": (
         lambda: robot_from_mapping({**ONE_LINK, "links": [{**ONE_LINK["links"][0], "a": 10**400}]}, origin="o"),
         RobotFileError,
-        "o: links[0].a: expected a finite number",
+        "o: links[1].a: expected a finite number",
     ),
     "robot_from_mapping inf": (
         lambda: robot_from_mapping({**ONE_LINK, "links": [{**ONE_LINK["links"][0], "d": math.inf}]}, origin="o"),
@@ -589,7 +585,7 @@ def test_optimize_study_api_refuses_other_types(bad):
     ("argv", "fragment"),
     [
         (["fk", "planar2", "--joints-deg", "nan", "0"], "finite"),
-        (["analyze", "binary.toml", "--array", "L4", "--factors", "A"], "cannot read the file"),
+        (["analyze", "binary.toml", "--array", "L4", "--factors", "A"], "is a binary file, not a measured-data CSV"),
         (["validate", "case.toml"], "embedded null byte"),
     ],
 )
@@ -632,7 +628,7 @@ def test_flag_errors_exit_2_today(capsys):
         main(["fk", "planar2", "--joints-deg", "abc", "0"])
     assert raised.value.code == 2
     error = capsys.readouterr().err
-    assert "invalid float value: 'abc'" in error and "Traceback" not in error
+    assert "argument --joints-deg: 'abc' is not a number" in error and "Traceback" not in error
 
 
 def test_no_command_prints_help_and_exits_2(capsys):

@@ -169,10 +169,9 @@ def test_init_refuses_a_file_name_that_is_not_utf8(tmp_path, capsys):
     assert list(tmp_path.iterdir()) == []
 
 
-@pytest.mark.parametrize("target", ["/dev/zero", "big.toml"])
-def test_validate_reads_at_most_16_mib(tmp_path, monkeypatch, capsys, target):
+def test_validate_reads_at_most_16_mib(tmp_path, monkeypatch, capsys):
     monkeypatch.chdir(tmp_path)
     with open(tmp_path / "big.toml", "wb") as stream:
         stream.truncate(16 * 2**20 + 1)  # sparse: no 16 MiB written
-    assert main(["validate", target]) == 2
-    assert f"{target}: larger than 16 MiB, not a study file" in _one_line_error(capsys)
+    assert main(["validate", "big.toml"]) == 2
+    assert "big.toml: larger than 16 MiB, not a study file" in _one_line_error(capsys)

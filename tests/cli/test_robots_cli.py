@@ -82,7 +82,7 @@ def test_show_malformed_file_is_one_line_exit_2(tmp_path, capsys):
     path.write_text('name = "bad"\nconvention = "standard"\nlength_unit = "m"\n[[links]]\njoint = "revolute"\n')
     assert main(["robots", "show", str(path)]) == 2
     error = capsys.readouterr().err
-    assert error == f"robotol: error: {path}: links[0].d: is required\n"
+    assert error == f"robotol: error: {path}:4: links[1].d: is required\n"
 
 
 def test_robots_without_action_exits_2(capsys):

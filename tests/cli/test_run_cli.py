@@ -244,3 +244,34 @@ def test_out_that_is_not_utf8_is_refused_before_the_run(study, tmp_path, capsys,
     out = str(tmp_path) + "/" + b"\xff".decode("utf-8", "surrogateescape")
     assert main(["run", str(study), "--out", out]) == 2
     assert "the directory name is not valid UTF-8" in capsys.readouterr().err
+
+
+def test_seed_overrides_the_monte_carlo_seed_and_is_recorded(study, tmp_path, capsys):
+    assert main(["run", str(study), "--out", str(tmp_path / "file_seed"), "--format", "json"]) == 0
+    from_file = json.loads(capsys.readouterr().out)
+    assert main(["run", str(study), "--out", str(tmp_path / "seed_7"), "--format", "json", "--seed", "7"]) == 0
+    overridden = json.loads(capsys.readouterr().out)
+    assert from_file["seed"] == 2 and overridden["seed"] == 7
+    assert overridden["config"]["estimators"]["montecarlo"]["seed"] == 7
+
+    def montecarlo_sn(document):
+        return next(e for e in document["estimates"] if e["estimator"] == "montecarlo")["sn"]
+
+    assert montecarlo_sn(overridden) != montecarlo_sn(from_file)
+
+
+@pytest.mark.parametrize("value", ["-1", "1_0", "1.5", str(2**63)])
+def test_seed_must_be_a_whole_number_in_range(study, tmp_path, capsys, value):
+    with pytest.raises(SystemExit) as raised:
+        main(["run", str(study), "--out", str(tmp_path / "report"), f"--seed={value}"])
+    assert raised.value.code == 2
+    assert "argument --seed: expected a whole number in 0 .. 2**63 - 1" in capsys.readouterr().err
+    assert not (tmp_path / "report").exists()
+
+
+def test_seed_without_monte_carlo_is_refused(tmp_path, capsys):
+    path = tmp_path / "study.toml"
+    path.write_text(STUDY.replace("[estimators.montecarlo]\nsamples = 300\nseed = 2\n", ""), encoding="utf-8")
+    assert main(["run", str(path), "--out", str(tmp_path / "report"), "--seed", "3"]) == 2
+    assert "the study runs no Monte Carlo estimator" in capsys.readouterr().err
+    assert not (tmp_path / "report").exists()

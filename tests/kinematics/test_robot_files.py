@@ -1,6 +1,7 @@
 """Robot TOML files: the built-in robots, the schema's validation, inline tables."""
 
 import math
+import re
 import tomllib
 
 import numpy as np
@@ -101,14 +102,14 @@ def test_invalid_toml_names_the_file(tmp_path):
     [
         (lambda t: t.replace('convention = "standard"', 'convention = "dh"'), "convention: 'dh' is not one of"),
         (lambda t: t.replace('length_unit = "mm"', 'length_unit = "parsec"'), "length_unit: 'parsec' is not one"),
-        (lambda t: t.replace("a = 2.0", 'a = "two"'), "links[0].a: expected a number, got 'two'"),
-        (lambda t: t.replace("d = 1.0\n", ""), "links[0].d: is required"),
-        (lambda t: t.replace('joint = "revolute"', 'joint = "ball"'), "links[0].joint: 'ball' is not one of"),
-        (lambda t: t + "colour = 1\n", "links[0].colour: unknown key; valid keys are"),
+        (lambda t: t.replace("a = 2.0", 'a = "two"'), "links[1].a: expected a number, got 'two'"),
+        (lambda t: t.replace("d = 1.0\n", ""), "links[1].d: is required"),
+        (lambda t: t.replace('joint = "revolute"', 'joint = "ball"'), "links[1].joint: 'ball' is not one of"),
+        (lambda t: t + "colour = 1\n", "links[1].colour: unknown key; valid keys are"),
         (lambda t: "weight = 3\n" + t, "weight: unknown key"),
-        (lambda t: t + "limits_deg = [10, -10]\n", "links[0].limits_deg: lower limit 10.0 exceeds upper limit -10.0"),
-        (lambda t: t + "limits_deg = [10]\n", "links[0].limits_deg: expected a list of 2 numbers"),
-        (lambda t: t.replace('"revolute"', '"prismatic"'), "links[0].limits: is required for a prismatic joint"),
+        (lambda t: t + "limits_deg = [10, -10]\n", "links[1].limits_deg: lower limit 10.0 exceeds upper limit -10.0"),
+        (lambda t: t + "limits_deg = [10]\n", "links[1].limits_deg: expected a list of 2 numbers"),
+        (lambda t: t.replace('"revolute"', '"prismatic"'), "links[1].limits: is required for a prismatic joint"),
         (lambda t: t.split("[[links]]")[0], "links: expected a non-empty array"),
         (lambda t: t.replace('name = "mini"', ""), "name: is required"),
         (lambda t: t + "[tool]\nxyz = [1, 2]\n", "tool.xyz: expected a list of 3 numbers"),
@@ -120,7 +121,7 @@ def test_schema_errors_name_the_file_and_key(tmp_path, edit, message):
     with pytest.raises(RobotFileError) as caught:
         load_robot(path)
     text = str(caught.value)
-    assert text.startswith(f"{path}: ")
+    assert re.match(rf"{re.escape(str(path))}(:\d+)?: ", text), text
     assert message in text
     assert "\n" not in text
 
@@ -135,5 +136,51 @@ def test_prismatic_limits_are_in_the_length_unit():
 def test_inline_table_errors_name_the_origin():
     table = tomllib.loads(MINIMAL)
     table["links"][0]["alpha_deg"] = True
-    with pytest.raises(RobotFileError, match=r"^study.toml: robot: links\[0\].alpha_deg: expected a number"):
+    with pytest.raises(RobotFileError, match=r"^study.toml: robot: links\[1\].alpha_deg: expected a number"):
         robot_from_mapping(table, origin="study.toml: robot")
+
+
+TWO_LINKS = MINIMAL + '\n[[links]]\njoint = "revolute"\nd = 0.0\na = {a}\nalpha_deg = {alpha}\n'
+
+
+@pytest.mark.parametrize(
+    ("a", "alpha", "message"),
+    [
+        ("1e308", "0.0", ":15: links[2].a: got 1e+308; a robot length is at most 1e+100 in magnitude (mm)"),
+        ("-2e100", "0.0", ":15: links[2].a: got -2e+100; a robot length is at most 1e+100 in magnitude (mm)"),
+        ("1.0", "1e308", ":16: links[2].alpha_deg: got 1e+308; a fixed angle is at most 360 in magnitude (deg)"),
+    ],
+)
+def test_magnitudes_are_bounded_as_in_study_files(tmp_path, a, alpha, message):
+    path = tmp_path / "big.toml"
+    path.write_text(TWO_LINKS.format(a=a, alpha=alpha), encoding="utf-8")
+    with pytest.raises(RobotFileError) as caught:
+        load_robot(path)
+    assert str(caught.value) == f"{path}{message}"
+
+
+def test_bounds_of_limits_and_transforms(tmp_path):
+    for extra, message in [
+        (
+            "limits_deg = [-4000, 10]\n",
+            "links[1].limits_deg[1]: got -4000; a joint limit is at most 3600 in magnitude (deg)",
+        ),
+        (
+            "[base]\nxyz = [0, 0, 1e101]\n",
+            "base.xyz[3]: got 1e+101; a robot length is at most 1e+100 in magnitude (mm)",
+        ),
+        (
+            "[tool]\nrpy_deg = [0, 400, 0]\n",
+            "tool.rpy_deg[2]: got 400; a fixed angle is at most 360 in magnitude (deg)",
+        ),
+    ]:
+        path = tmp_path / "robot.toml"
+        path.write_text(MINIMAL + extra, encoding="utf-8")
+        with pytest.raises(RobotFileError, match=re.escape(message)):
+            load_robot(path)
+
+
+def test_a_byte_order_mark_is_accepted(tmp_path):
+    path = tmp_path / "bom.toml"
+    path.write_bytes(b"\xef\xbb\xbf" + MINIMAL.encode("utf-8"))
+    assert load_robot(path).name == "mini"

@@ -1,6 +1,6 @@
 """The key-line locator: table headers, arrays of tables, dotted keys, multi-line values."""
 
-from robotol.study.locate import key_lines, line_of
+from robotol.locate import key_lines, line_of
 
 TEXT = """\
 schema_version = 1

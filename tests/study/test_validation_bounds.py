@@ -135,7 +135,7 @@ def test_pooling_some_terms_still_validates(tmp_path):
     ("a", "extra", "fragment"),
     [
         ("1e308", "", "case.toml:11: robot.inline.links[1].a: got 1e+308; a robot length is at most 1e+100"),
-        ("-2e100", "", "robot.inline.links[1].a: got 2e+100"),
+        ("-2e100", "", "robot.inline.links[1].a: got -2e+100"),
     ],
 )
 def test_inline_robot_lengths_are_bounded(tmp_path, a, extra, fragment):
@@ -151,7 +151,7 @@ def test_inline_robot_at_the_length_bound_validates(tmp_path):
 def test_inline_robot_error_names_file_and_key_once(tmp_path):
     text = INLINE.format(a="1.0", extra="").replace("a = 1.0\nalpha_deg", "a = 1.0\nfoo = 1\nalpha_deg", 1)
     message = _error(text, tmp_path)
-    assert message.startswith("case.toml:4: robot.inline: links[0].foo: unknown key"), message
+    assert message.startswith("case.toml:12: robot.inline.links[1].foo: unknown key"), message
     assert message.count("case.toml") == 1 and message.count("robot.inline") == 1
 
 
@@ -164,7 +164,8 @@ def test_robot_file_lengths_are_bounded(tmp_path):
     text = BASE.replace('builtin = "planar2"', 'file = "arm.toml"').replace("[0.0, 30.0]", "[0.0]")
     text = text.replace('[[factors]]\nparameter = "theta1"\ntolerances_deg = [0.15, 0.3]\n', "")
     message = _error(text, tmp_path)
-    assert "robot.file: robot 'far' link 1 d: got 5e+200; a robot length is at most 1e+100" in message, message
+    assert "robot.file: " in message, message
+    assert "arm.toml:6: links[1].d: got 5e+200; a robot length is at most 1e+100" in message, message
 
 
 @pytest.mark.parametrize("name", ["rhino.toml", "two_link.toml"])

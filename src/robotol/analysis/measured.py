@@ -2,12 +2,13 @@
 
 Format
 ------
-- Comma-separated, UTF-8. Lines that are blank or whose first non-space character is ``#`` are skipped (use them
-  for provenance notes).
+- Comma-separated, UTF-8 (a leading byte-order mark is ignored; a binary or non-UTF-8 file is refused with the
+  byte position, as a study file is). Lines that are blank or whose first non-space character is ``#`` are
+  skipped (use them for provenance notes).
 - Header row optional: the first non-comment row is a header when *none* of its cells reads as a number (for
   example ``y1,y2,y3``). A first row mixing numbers and text is data with text in a number column (an error).
 - Every data row has the same number of cells (the header's count when there is one); each cell is a finite
-  number (``nan``, ``inf`` are refused).
+  number in plain decimal notation (``12``, ``-0.5``, ``1.5e-3``; ``nan``, ``inf`` and ``1_0`` are refused).
 - Rows are the inner runs in the array's run order; the number of rows must equal the array's runs.
 
 Every problem raises ``DataFileError`` with one line naming the file, the line number and the bad cell.
@@ -18,7 +19,6 @@ Public names: ``Measurements``, ``read_measurements``, ``measured_sn``.
 from __future__ import annotations
 
 import csv
-import math
 import os
 from dataclasses import dataclass
 
@@ -26,7 +26,7 @@ import numpy as np
 
 from robotol.errors import DataFileError
 from robotol.evaluate.sn import signal_to_noise, validate_sn_kind
-from robotol.files import read_bounded
+from robotol.files import parse_number, read_bounded
 
 MAX_FILE_BYTES = 64 * 2**20
 """Largest measured-data file read, bytes (64 MiB: millions of measurements)."""
@@ -58,7 +58,9 @@ class Measurements:
         return int(self.values.shape[1])
 
 
-def _is_number(text: str) -> bool:
+def _looks_numeric(text: str) -> bool:
+    # Lenient on purpose: a first row such as "1_0,2" is a data row with a bad cell (reported by the strict
+    # parser), not a header.
     try:
         float(text)
     except ValueError:
@@ -66,22 +68,36 @@ def _is_number(text: str) -> bool:
     return True
 
 
+def _decoded_text(path: str | os.PathLike[str], source: str) -> str:
+    """The file's text; every problem (unreadable, too large, binary, not UTF-8) is one line, worded as for study
+    files."""
+    try:
+        content = read_bounded(path, MAX_FILE_BYTES)
+    except (OSError, ValueError) as error:
+        # ValueError: a path with an embedded NUL character.
+        reason = error.strerror if isinstance(error, OSError) and error.strerror else type(error).__name__
+        raise DataFileError(f"{source}: cannot read the file: {reason}") from None
+    if content is None:
+        raise DataFileError(
+            f"{source}: larger than {MAX_FILE_BYTES // 2**20} MiB; a measured-data CSV has one row per run"
+        )
+    if b"\x00" in content:
+        raise DataFileError(f"{source}: is a binary file, not a measured-data CSV")
+    try:
+        text = content.decode("utf-8")
+    except UnicodeDecodeError as error:
+        raise DataFileError(
+            f"{source}: is not UTF-8 text (byte {error.start}: {content[error.start : error.start + 1]!r}); "
+            "a measured-data CSV is UTF-8 text"
+        ) from None
+    # A byte-order mark (written by some spreadsheet programs) is not part of the first cell.
+    return text.removeprefix("\ufeff")
+
+
 def read_measurements(path: str | os.PathLike[str], runs: int | None = None) -> Measurements:
     """Read and validate a measured-data CSV; ``runs`` is the expected number of rows (the array's runs)."""
     source = str(path)
-    try:
-        content = read_bounded(path, MAX_FILE_BYTES)
-        if content is None:
-            raise DataFileError(
-                f"{source}: larger than {MAX_FILE_BYTES // 2**20} MiB; a measured-data CSV has one row per run"
-            )
-        text = content.decode("utf-8")
-    except (OSError, ValueError) as error:
-        if isinstance(error, DataFileError):
-            raise
-        # ValueError: UnicodeDecodeError, or a path with an embedded NUL character.
-        reason = error.strerror if isinstance(error, OSError) and error.strerror else type(error).__name__
-        raise DataFileError(f"{source}: cannot read the file ({reason})") from None
+    text = _decoded_text(path, source)
     numbered = [
         (number, row)
         for number, row in enumerate(csv.reader(text.splitlines()), start=1)
@@ -91,7 +107,7 @@ def read_measurements(path: str | os.PathLike[str], runs: int | None = None) -> 
         raise DataFileError(f"{source}: empty file, expected one row per run with one column per measurement")
     header = None
     first_cells = [cell.strip() for cell in numbered[0][1]]
-    if not any(_is_number(cell) for cell in first_cells if cell):
+    if not any(_looks_numeric(cell) for cell in first_cells if cell):
         header = tuple(first_cells)
         numbered = numbered[1:]
         if not numbered:
@@ -106,12 +122,10 @@ def read_measurements(path: str | os.PathLike[str], runs: int | None = None) -> 
         for column, cell in enumerate(cells, start=1):
             if not cell:
                 raise DataFileError(f"{source}: line {number}: column {column} is empty (missing value)")
-            if not _is_number(cell):
-                raise DataFileError(f"{source}: line {number}: column {column}: {cell!r} is not a number")
-            value = float(cell)
-            if not math.isfinite(value):
-                raise DataFileError(f"{source}: line {number}: column {column}: {cell!r} is not a finite number")
-            values.append(value)
+            try:
+                values.append(parse_number(cell))
+            except ValueError as error:
+                raise DataFileError(f"{source}: line {number}: column {column}: {error}") from None
         rows.append(values)
     if runs is not None and len(rows) != runs:
         raise DataFileError(f"{source}: {len(rows)} data rows, expected {runs} (one per run of the array)")

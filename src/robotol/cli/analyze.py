@@ -24,10 +24,12 @@ from robotol.analysis import (
     read_measurements,
     response_table,
 )
+from robotol.cli._arguments import number
 from robotol.cli._output import add_format_option, print_json
 from robotol.design import full_factorial, get_array
 from robotol.errors import DesignError
 from robotol.evaluate.sn import SN_KINDS
+from robotol.files import parse_integer
 from robotol.report.analysis_text import analysis_text
 
 FULL_FACTORIAL_NAMES = ("full-factorial", "full")
@@ -70,7 +72,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         default="sn",
         help="ANOVA of the per-run S/N (default) or of the raw responses",
     )
-    parser.add_argument("--alpha", type=float, default=0.05, help="significance level (default 0.05)")
+    parser.add_argument("--alpha", type=number, default=0.05, help="significance level (default 0.05)")
     add_format_option(parser)
     parser.set_defaults(handler=_run)
 
@@ -81,7 +83,7 @@ def _split(items: list[str]) -> list[str]:
 
 def _integers(text: str, what: str) -> list[int]:
     try:
-        return [int(part) for part in text.split(",") if part.strip()]
+        return [parse_integer(part) for part in text.split(",") if part.strip()]
     except ValueError:
         raise DesignError(f"{what} {text!r}: expected comma-separated whole numbers") from None
 

@@ -11,11 +11,13 @@ from __future__ import annotations
 
 import argparse
 
+from robotol.cli._arguments import positive_integer
 from robotol.cli._output import add_format_option, print_json
 from robotol.design.assignment import DEFAULT_SEARCH_LIMIT, Assignment, choose_array
 from robotol.design.catalogue import catalogue_names, get_array
 from robotol.design.interactions import interaction_table
 from robotol.errors import DesignError
+from robotol.files import parse_integer
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -47,7 +49,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     choose.add_argument(
         "--search-limit",
-        type=_positive_integer,
+        type=positive_integer,
         default=DEFAULT_SEARCH_LIMIT,
         metavar="N",
         help=f"most placements tried per array before the search stops with an error (default {DEFAULT_SEARCH_LIMIT})",
@@ -116,7 +118,7 @@ def _interactions(arguments: argparse.Namespace) -> int:
 
 def _parse_levels(text: str) -> list[int]:
     try:
-        levels = [int(part) for part in text.split(",") if part.strip()]
+        levels = [parse_integer(part) for part in text.split(",") if part.strip()]
     except ValueError:
         raise DesignError(f"--levels {text!r}: expected comma-separated integers >= 2, e.g. 2,2,3") from None
     if not levels or any(level < 2 for level in levels):
@@ -131,7 +133,7 @@ def _parse_interactions(text: str, factors: int) -> list[tuple[int, int]]:
             continue
         pieces = part.lower().split("x")
         try:
-            first, second = (int(piece) for piece in pieces)
+            first, second = (parse_integer(piece) for piece in pieces)
         except ValueError:
             raise DesignError(f"--interactions {part!r}: expected IxJ with 1-based factor numbers, e.g. 1x2") from None
         if not (1 <= first <= factors and 1 <= second <= factors) or first == second:
@@ -196,13 +198,3 @@ def _choose(arguments: argparse.Namespace) -> int:
         for alias in assignment.aliases:
             print(f"  {alias.effect} = {' = '.join(alias.aliased_with)}")
     return 0
-
-
-def _positive_integer(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number >= 1, got {text!r}") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"expected a whole number >= 1, got {text!r}")
-    return value

@@ -6,6 +6,7 @@ import argparse
 
 import numpy as np
 
+from robotol.cli._arguments import number
 from robotol.cli._output import add_format_option, print_json
 from robotol.errors import KinematicsError
 from robotol.kinematics import forward_kinematics, load_robot, rpy_angles
@@ -19,7 +20,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "--joints-deg",
         dest="joints",
         metavar="J",
-        type=float,
+        type=number,
         nargs="+",
         required=True,
         help="joint values: degrees for revolute joints, the robot's length unit for prismatic joints",

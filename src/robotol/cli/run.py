@@ -8,10 +8,11 @@ import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 
+from robotol.cli._arguments import seed
 from robotol.cli._output import add_format_option, print_json
 from robotol.errors import OutputError
 from robotol.report import findings, progress_for, write_study_report
-from robotol.study import result_to_json_data, run_study
+from robotol.study import read_study, result_to_json_data, run_study
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -31,6 +32,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "directory or a parent of either)",
     )
     parser.add_argument("--force", action="store_true", help="replace a non-empty DIR (only once the run succeeds)")
+    parser.add_argument(
+        "--seed",
+        type=seed,
+        metavar="N",
+        help="Monte Carlo seed, replacing [estimators.montecarlo] seed of the study file (recorded in results.json)",
+    )
     add_format_option(parser)
     parser.set_defaults(handler=run_command)
 
@@ -100,9 +107,12 @@ def run_command(arguments: argparse.Namespace) -> int:
     out = Path(arguments.out)
     # Refuse an output directory that cannot or must not be replaced before the (possibly long) run, not after it.
     check_output_directory(out, force=arguments.force, keep=[Path(arguments.study)])
+    study = read_study(arguments.study)
+    if arguments.seed is not None:
+        study = study.with_montecarlo_seed(arguments.seed)
     progress = progress_for()
     try:
-        result = run_study(arguments.study, progress=progress)
+        result = run_study(study, progress=progress)
     finally:
         if progress is not None:
             progress.close()

@@ -2,7 +2,9 @@
 
 The schema is documented in ``docs/robot-files.md``. Angles are in degrees (the key says ``_deg``), lengths in the
 file's ``length_unit``. Every problem raises :class:`RobotFileError` with a one-line message naming the file (or
-``origin``) and the key.
+``origin``), the line when the text is known, and the key (links counted from 1, as in study files). Magnitudes are
+bounded as in study files: lengths by :data:`MAX_LENGTH`, fixed angles by :data:`MAX_FIXED_ANGLE_DEG`, joint
+limits by :data:`MAX_JOINT_LIMIT_DEG`. A UTF-8 byte-order mark is ignored.
 """
 
 from __future__ import annotations
@@ -20,6 +22,7 @@ from robotol.errors import KinematicsError, RobotFileError, UnknownNameError
 from robotol.files import read_bounded
 from robotol.kinematics.metrics import rotation_from_rpy
 from robotol.kinematics.robot import CONVENTIONS, JOINT_TYPES, Robot
+from robotol.locate import KeyPath, format_key_path, line_of
 
 LENGTH_UNITS = ("m", "cm", "mm", "in", "ft")
 TOP_LEVEL_KEYS = ("name", "description", "source", "convention", "length_unit", "base", "tool", "links")
@@ -35,101 +38,121 @@ def _robots_directory():
     return resources.files("robotol.kinematics").joinpath("robots")
 
 
-def _fail(origin: str, key: str, message: str) -> RobotFileError:
-    return RobotFileError(f"{origin}: {key}: {message}")
+MAX_LENGTH = 1e100
+"""Largest magnitude of a length (``d``, ``a``, prismatic limits, base/tool ``xyz``), in the file's length unit:
+beyond it positions and their squares overflow (the bound of study files)."""
+MAX_FIXED_ANGLE_DEG = 360.0
+"""Largest magnitude of a fixed angle (``theta_offset_deg``, ``alpha_deg``, ``rpy_deg``): a full turn."""
+MAX_JOINT_LIMIT_DEG = 3600.0
+"""Largest magnitude of a revolute joint limit (``limits_deg``): ten turns, for multi-turn joints."""
 
 
-def _check_keys(origin: str, where: str, table: Mapping[str, Any], allowed: tuple[str, ...]) -> None:
+class _Problem(Exception):  # noqa: N818 (internal signal, converted to RobotFileError by robot_from_mapping)
+    def __init__(self, path: KeyPath, message: str) -> None:
+        super().__init__(message)
+        self.path = path
+        self.message = message
+
+
+def _check_keys(path: KeyPath, table: Mapping[str, Any], allowed: tuple[str, ...]) -> None:
     for key in table:
         if key not in allowed:
-            label = f"{where}.{key}" if where else key
-            raise _fail(origin, label, f"unknown key; valid keys are {', '.join(allowed)}")
+            raise _Problem((*path, key), f"unknown key; valid keys are {', '.join(allowed)}")
 
 
-def _string(origin: str, key: str, value: Any, *, required: bool = True) -> str:
+def _string(path: KeyPath, value: Any, *, required: bool = True) -> str:
     if value is None:
         if required:
-            raise _fail(origin, key, "is required")
+            raise _Problem(path, "is required")
         return ""
     if not isinstance(value, str):
-        raise _fail(origin, key, f"expected a string, got {value!r}")
+        raise _Problem(path, f"expected a string, got {value!r}")
     return value
 
 
-def _number(origin: str, key: str, value: Any) -> float:
+_WHAT = {MAX_LENGTH: "a robot length", MAX_FIXED_ANGLE_DEG: "a fixed angle", MAX_JOINT_LIMIT_DEG: "a joint limit"}
+
+
+def _number(path: KeyPath, value: Any, bound: float, unit: str) -> float:
     if isinstance(value, bool) or not isinstance(value, int | float):
-        raise _fail(origin, key, f"expected a number, got {value!r}")
+        raise _Problem(path, f"expected a number, got {value!r}")
     try:
         number = float(value)
     except OverflowError:
         # TOML integers have no size limit in tomllib; one beyond float range is not a usable length or angle.
-        raise _fail(origin, key, f"expected a finite number, got an integer of {len(str(abs(value)))} digits") from None
+        raise _Problem(path, f"expected a finite number, got an integer of {len(str(abs(value)))} digits") from None
     if not math.isfinite(number):
-        raise _fail(origin, key, f"expected a finite number, got {value!r}")
+        raise _Problem(path, f"expected a finite number, got {value!r}")
+    if abs(number) > bound:
+        raise _Problem(path, f"got {number:g}; {_WHAT[bound]} is at most {bound:g} in magnitude ({unit})")
     return number
 
 
-def _numbers(origin: str, key: str, value: Any, count: int) -> list[float]:
+def _numbers(path: KeyPath, value: Any, count: int, bound: float, unit: str) -> list[float]:
     if not isinstance(value, list) or len(value) != count:
-        raise _fail(origin, key, f"expected a list of {count} numbers, got {value!r}")
-    return [_number(origin, f"{key}[{index}]", item) for index, item in enumerate(value)]
+        raise _Problem(path, f"expected a list of {count} numbers, got {value!r}")
+    return [_number((*path, index), item, bound, unit) for index, item in enumerate(value)]
 
 
-def _choice(origin: str, key: str, value: Any, choices: tuple[str, ...]) -> str:
+def _choice(path: KeyPath, value: Any, choices: tuple[str, ...]) -> str:
     if value not in choices:
-        raise _fail(origin, key, f"{value!r} is not one of {', '.join(choices)}")
+        raise _Problem(path, f"{value!r} is not one of {', '.join(choices)}")
     return value
 
 
-def _transform(origin: str, key: str, value: Any) -> np.ndarray:
+def _transform(path: KeyPath, value: Any, unit: str) -> np.ndarray:
     if value is None:
         return np.eye(4)
     if not isinstance(value, Mapping):
-        raise _fail(origin, key, f"expected a table with keys {', '.join(TRANSFORM_KEYS)}, got {value!r}")
-    _check_keys(origin, key, value, TRANSFORM_KEYS)
-    xyz = _numbers(origin, f"{key}.xyz", value.get("xyz", [0.0, 0.0, 0.0]), 3)
-    rpy = _numbers(origin, f"{key}.rpy_deg", value.get("rpy_deg", [0.0, 0.0, 0.0]), 3)
+        raise _Problem(path, f"expected a table with keys {', '.join(TRANSFORM_KEYS)}, got {value!r}")
+    _check_keys(path, value, TRANSFORM_KEYS)
+    xyz = _numbers((*path, "xyz"), value.get("xyz", [0.0, 0.0, 0.0]), 3, MAX_LENGTH, unit)
+    rpy = _numbers((*path, "rpy_deg"), value.get("rpy_deg", [0.0, 0.0, 0.0]), 3, MAX_FIXED_ANGLE_DEG, "deg")
     transform = np.eye(4)
     transform[:3, :3] = rotation_from_rpy(*np.radians(rpy))
     transform[:3, 3] = xyz
     return transform
 
 
-def _link(origin: str, index: int, table: Any) -> tuple[str, list[float], list[float]]:
-    where = f"links[{index}]"
+def _link(index: int, table: Any, unit: str) -> tuple[str, list[float], list[float]]:
+    where: KeyPath = ("links", index)
     if not isinstance(table, Mapping):
-        raise _fail(origin, where, f"expected a table, got {table!r}")
-    _check_keys(origin, where, table, LINK_KEYS)
-    joint = _choice(origin, f"{where}.joint", table.get("joint"), JOINT_TYPES)
+        raise _Problem(where, f"expected a table, got {table!r}")
+    _check_keys(where, table, LINK_KEYS)
+    joint = _choice((*where, "joint"), table.get("joint"), JOINT_TYPES)
     for key in ("d", "a", "alpha_deg"):
         if key not in table:
-            raise _fail(origin, f"{where}.{key}", "is required")
-    theta = math.radians(_number(origin, f"{where}.theta_offset_deg", table.get("theta_offset_deg", 0.0)))
-    d = _number(origin, f"{where}.d", table["d"])
-    a = _number(origin, f"{where}.a", table["a"])
-    alpha = math.radians(_number(origin, f"{where}.alpha_deg", table["alpha_deg"]))
+            raise _Problem((*where, key), "is required")
+    offset = _number((*where, "theta_offset_deg"), table.get("theta_offset_deg", 0.0), MAX_FIXED_ANGLE_DEG, "deg")
+    d = _number((*where, "d"), table["d"], MAX_LENGTH, unit)
+    a = _number((*where, "a"), table["a"], MAX_LENGTH, unit)
+    alpha = math.radians(_number((*where, "alpha_deg"), table["alpha_deg"], MAX_FIXED_ANGLE_DEG, "deg"))
     if joint == "revolute":
         if "limits" in table:
-            raise _fail(origin, f"{where}.limits", "a revolute joint takes limits_deg (degrees)")
+            raise _Problem((*where, "limits"), "a revolute joint takes limits_deg (degrees)")
         limit_key = "limits_deg"
         raw_limits = _numbers(
-            origin, f"{where}.limits_deg", table.get("limits_deg", list(DEFAULT_REVOLUTE_LIMITS_DEG)), 2
+            (*where, "limits_deg"),
+            table.get("limits_deg", list(DEFAULT_REVOLUTE_LIMITS_DEG)),
+            2,
+            MAX_JOINT_LIMIT_DEG,
+            "deg",
         )
         limits = [math.radians(value) for value in raw_limits]
     else:
         if "limits_deg" in table:
-            raise _fail(origin, f"{where}.limits_deg", "a prismatic joint takes limits (length unit)")
+            raise _Problem((*where, "limits_deg"), "a prismatic joint takes limits (length unit)")
         if "limits" not in table:
-            raise _fail(origin, f"{where}.limits", "is required for a prismatic joint (length unit)")
+            raise _Problem((*where, "limits"), "is required for a prismatic joint (length unit)")
         limit_key = "limits"
-        raw_limits = _numbers(origin, f"{where}.limits", table["limits"], 2)
+        raw_limits = _numbers((*where, "limits"), table["limits"], 2, MAX_LENGTH, unit)
         limits = raw_limits
     if raw_limits[0] > raw_limits[1]:
-        raise _fail(origin, f"{where}.{limit_key}", f"lower limit {raw_limits[0]} exceeds upper limit {raw_limits[1]}")
-    return joint, [theta, d, a, alpha], limits
+        raise _Problem((*where, limit_key), f"lower limit {raw_limits[0]} exceeds upper limit {raw_limits[1]}")
+    return joint, [math.radians(offset), d, a, alpha], limits
 
 
-def robot_from_mapping(mapping: Mapping[str, Any], *, origin: str) -> Robot:
+def robot_from_mapping(mapping: Mapping[str, Any], *, origin: str, text: str | None = None) -> Robot:
     """Build a :class:`Robot` from a parsed robot table (a TOML file's content or an inline table).
 
     Parameters
@@ -138,19 +161,44 @@ def robot_from_mapping(mapping: Mapping[str, Any], *, origin: str) -> Robot:
         The table, in the schema of ``docs/robot-files.md``.
     origin : str
         Where the table came from (a file path, or ``"study.toml: robot"``); every error message starts with it.
+    text : str, optional
+        The TOML text of ``mapping``: messages then give the line, as ``origin:line: links[2].a: ...``.
+
+    Raises
+    ------
+    RobotFileError
+        With ``key_path`` (the offending key, 0-based indices) and ``reason`` (the message after the key) when the
+        problem is at a key.
     """
+    try:
+        return _robot(mapping, origin)
+    except _Problem as problem:
+        line = line_of(text, problem.path) if text is not None else None
+        where = f"{origin}:{line}" if line is not None else origin
+        error = RobotFileError(f"{where}: {format_key_path(problem.path)}: {problem.message}")
+        # For a caller that locates the table inside a larger file (a study's robot.inline).
+        error.key_path = problem.path
+        error.reason = problem.message
+        raise error from None
+
+
+def _robot(mapping: Mapping[str, Any], origin: str) -> Robot:
     if not isinstance(mapping, Mapping):
         raise RobotFileError(f"{origin}: expected a table, got {type(mapping).__name__}")
-    _check_keys(origin, "", mapping, TOP_LEVEL_KEYS)
-    name = _string(origin, "name", mapping.get("name"))
+    _check_keys((), mapping, TOP_LEVEL_KEYS)
+    name = _string(("name",), mapping.get("name"))
     if not name.strip():
-        raise _fail(origin, "name", "must not be empty")
-    convention = _choice(origin, "convention", mapping.get("convention"), CONVENTIONS)
-    length_unit = _choice(origin, "length_unit", mapping.get("length_unit"), LENGTH_UNITS)
+        raise _Problem(("name",), "must not be empty")
+    convention = _choice(("convention",), mapping.get("convention"), CONVENTIONS)
+    length_unit = _choice(("length_unit",), mapping.get("length_unit"), LENGTH_UNITS)
     links = mapping.get("links")
     if not isinstance(links, list) or not links:
-        raise _fail(origin, "links", "expected a non-empty array of tables ([[links]])")
-    parsed = [_link(origin, index, table) for index, table in enumerate(links)]
+        raise _Problem(("links",), "expected a non-empty array of tables ([[links]])")
+    parsed = [_link(index, table, length_unit) for index, table in enumerate(links)]
+    base = _transform(("base",), mapping.get("base"), length_unit)
+    tool = _transform(("tool",), mapping.get("tool"), length_unit)
+    source = _string(("source",), mapping.get("source"), required=False)
+    description = _string(("description",), mapping.get("description"), required=False)
     try:
         return Robot(
             name=name,
@@ -158,11 +206,11 @@ def robot_from_mapping(mapping: Mapping[str, Any], *, origin: str) -> Robot:
             joint_types=tuple(joint for joint, _, _ in parsed),
             dh=np.array([row for _, row, _ in parsed]),
             joint_limits=np.array([limits for _, _, limits in parsed]),
-            base=_transform(origin, "base", mapping.get("base")),
-            tool=_transform(origin, "tool", mapping.get("tool")),
+            base=base,
+            tool=tool,
             length_unit=length_unit,
-            source=_string(origin, "source", mapping.get("source"), required=False),
-            description=_string(origin, "description", mapping.get("description"), required=False),
+            source=source,
+            description=description,
         )
     except KinematicsError as error:
         raise RobotFileError(f"{origin}: {error}") from error
@@ -197,16 +245,29 @@ def load_robot(name_or_path: str | Path) -> Robot:
             )
         entry = _robots_directory().joinpath(f"{text_form}.toml")
         origin = f"built-in robot {text_form}"
-        return robot_from_mapping(_parse_toml(entry.read_text(encoding="utf-8"), origin), origin=origin)
+        text = entry.read_text(encoding="utf-8")
+        return robot_from_mapping(_parse_toml(text, origin), origin=origin, text=text)
     path = Path(name_or_path)
+    shown = str(path) if str(path).isprintable() else repr(str(path))
     try:
         content = read_bounded(path, MAX_ROBOT_FILE_BYTES)
-        if content is None:
-            raise ValueError(f"larger than {MAX_ROBOT_FILE_BYTES // 2**20} MiB, not a robot description")
-        text = content.decode("utf-8")
     except (OSError, ValueError) as error:
-        # ValueError: UnicodeDecodeError, or a path with an embedded NUL character (from a study file's string).
+        # ValueError: a path with an embedded NUL character (from a study file's string).
         reason = error.strerror if isinstance(error, OSError) and error.strerror else str(error)
-        shown = str(path) if str(path).isprintable() else repr(str(path))
         raise RobotFileError(f"{shown}: cannot read robot file: {reason}") from error
-    return robot_from_mapping(_parse_toml(text, str(path)), origin=str(path))
+    if content is None:
+        raise RobotFileError(
+            f"{shown}: cannot read robot file: larger than {MAX_ROBOT_FILE_BYTES // 2**20} MiB, not a robot description"
+        )
+    # The same rules and words as for study files.
+    if b"\x00" in content:
+        raise RobotFileError(f"{shown}: cannot read robot file: is a binary file, not a TOML robot file")
+    try:
+        text = content.decode("utf-8")
+    except UnicodeDecodeError as error:
+        raise RobotFileError(
+            f"{shown}: cannot read robot file: is not UTF-8 text (byte {error.start}: "
+            f"{content[error.start : error.start + 1]!r}); a robot file is TOML in UTF-8"
+        ) from None
+    text = text.removeprefix("\ufeff")
+    return robot_from_mapping(_parse_toml(text, str(path)), origin=str(path), text=text)

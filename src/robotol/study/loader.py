@@ -7,13 +7,13 @@ Public names: ``StudyFile`` (frozen: ``origin``, ``path``, ``base_directory``, `
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import os
 import re
 import tomllib
 import types
 import typing
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -21,8 +21,8 @@ from pydantic import BaseModel, ValidationError
 
 from robotol.errors import StudyFileError
 from robotol.files import read_bounded
+from robotol.locate import line_of
 from robotol.study.checks import check_config
-from robotol.study.locate import line_of
 from robotol.study.problems import StudyProblem, format_value, located_error
 from robotol.study.schema import StudyConfig
 
@@ -51,7 +51,7 @@ _EXPECTED = {
 }
 
 
-@dataclass(frozen=True)
+@dataclasses.dataclass(frozen=True)
 class StudyFile:
     """A validated study and where it came from.
 
@@ -76,6 +76,22 @@ class StudyFile:
     text: str | None
     sha256: str | None
     config: StudyConfig
+
+    def with_montecarlo_seed(self, seed: int) -> StudyFile:
+        """This study with ``[estimators.montecarlo] seed`` replaced (``robotol run --seed``); the results record it.
+
+        Raises :class:`StudyFileError` when the study runs no Monte Carlo estimator or the seed is out of range.
+        """
+        montecarlo = self.config.estimators.montecarlo
+        if montecarlo is None:
+            raise StudyFileError(
+                f"{self.origin}: a Monte Carlo seed ({seed}) is given, but the study runs no Monte Carlo estimator"
+            )
+        if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**63:
+            raise StudyFileError(f"{self.origin}: Monte Carlo seed {seed!r}: expected a whole number in 0 .. 2**63 - 1")
+        replaced = montecarlo.model_copy(update={"seed": seed})
+        estimators = self.config.estimators.model_copy(update={"montecarlo": replaced})
+        return dataclasses.replace(self, config=self.config.model_copy(update={"estimators": estimators}))
 
     def error(self, path: typing.Sequence[str | int], message: str) -> StudyFileError:
         """A located one-line error about the key at ``path``."""

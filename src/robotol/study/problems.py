@@ -16,7 +16,7 @@ from collections.abc import Sequence
 from typing import Any
 
 from robotol.errors import StudyFileError
-from robotol.study.locate import KeyPath, line_of
+from robotol.locate import KeyPath, format_key_path, line_of
 
 _MAX_VALUE_LENGTH = 60
 
@@ -28,17 +28,6 @@ class StudyProblem(Exception):  # noqa: N818 (internal signal, converted to Stud
         super().__init__(message)
         self.path: KeyPath = tuple(path)
         self.message = message
-
-
-def format_key_path(path: Sequence[str | int]) -> str:
-    """``("factors", 1, "tolerances_deg", 0)`` -> ``"factors[2].tolerances_deg[1]"`` (1-based indices)."""
-    text = ""
-    for part in path:
-        if isinstance(part, int):
-            text += f"[{part + 1}]"
-        else:
-            text += f".{part}" if text else str(part)
-    return text
 
 
 def format_value(value: Any) -> str:

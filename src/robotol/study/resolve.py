@@ -35,9 +35,6 @@ from robotol.study.loader import StudyFile
 from robotol.study.problems import format_value
 from robotol.study.schema import AnalysisSection
 
-MAX_ROBOT_LENGTH = 1e100
-"""Largest link length, prismatic range or base/tool offset of a study's robot (its length unit), as for the
-length bounds of ``[optimize]``: beyond it positions and their squares overflow in the estimators."""
 INLINE_ORIGIN = "robot.inline"
 
 
@@ -208,34 +205,14 @@ def _robot(study: StudyFile) -> Robot:
     except StudyFileError:
         raise
     except RobotolError as error:
+        key_path = getattr(error, "key_path", None)
+        if key == "inline" and key_path is not None:
+            # Located at the inline key itself (file line and robot.inline.links[2].a), as the study's own keys are.
+            raise study.error(("robot", "inline", *key_path), error.reason) from None
         # The located error names the file and robot.inline once; the robot reader's own origin would repeat them.
         message = str(error).removeprefix(f"{INLINE_ORIGIN}: ")
         raise study.error(("robot", key), message) from None
-    _check_robot_lengths(study, robot, ("robot", key))
     return robot
-
-
-def _check_robot_lengths(study: StudyFile, robot: Robot, path: tuple[str, ...]) -> None:
-    """Refuse link lengths, prismatic ranges and base/tool offsets beyond :data:`MAX_ROBOT_LENGTH`.
-
-    Such a robot has a reach bound near the float range: positions and their squares overflow in the estimators.
-    """
-    inline = path == ("robot", "inline")
-    bound = f"a robot length is at most {MAX_ROBOT_LENGTH:g} in magnitude ({robot.length_unit})"
-    prismatic_limits = np.where(robot.prismatic[:, None], robot.joint_limits, 0.0)
-    for key, column in (("d", robot.dh[:, 1:2]), ("a", robot.dh[:, 2:3]), ("limits", prismatic_limits)):
-        magnitudes = np.abs(column).max(axis=1)
-        too_long = np.flatnonzero(~(magnitudes <= MAX_ROBOT_LENGTH))
-        if too_long.size:
-            link = int(too_long[0])
-            where = (*path, "links", link, key) if inline else path
-            what = "got" if inline else f"robot {robot.name!r} link {link + 1} {key}: got"
-            raise study.error(where, f"{what} {magnitudes[link]:.6g}; {bound}")
-    for key, frame in (("base", robot.base), ("tool", robot.tool)):
-        offset = float(np.abs(frame[:3, 3]).max())
-        if not offset <= MAX_ROBOT_LENGTH:
-            where = (*path, key) if inline else path
-            raise study.error(where, f"robot {robot.name!r} {key} translation {offset:.6g}; {bound}")
 
 
 def _joint_values(

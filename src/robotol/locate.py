@@ -3,7 +3,10 @@
 ``tomllib`` returns plain dictionaries without positions. This module scans the text itself, tracking table
 headers (``[a.b]``, ``[[a]]`` with their array indices) and ``key = value`` lines (dotted keys included), and maps
 every key path it sees to the 1-based line where it starts. It is deliberately forgiving: it runs only on text that
-``tomllib`` has already parsed, and a path it cannot place falls back to its nearest placed ancestor.
+``tomllib`` has already parsed, and a path it cannot place falls back to its nearest placed ancestor. Study files
+and robot files both use it.
+
+Public names: ``KeyPath``, ``key_lines``, ``line_of``, ``format_key_path``.
 """
 
 from __future__ import annotations
@@ -154,3 +157,14 @@ def line_of(text: str, path: Sequence[str | int]) -> int | None:
             return found[candidate]
         candidate = candidate[:-1]
     return None
+
+
+def format_key_path(path: Sequence[str | int]) -> str:
+    """``("factors", 1, "tolerances_deg", 0)`` -> ``"factors[2].tolerances_deg[1]"`` (1-based indices)."""
+    text = ""
+    for part in path:
+        if isinstance(part, int):
+            text += f"[{part + 1}]"
+        else:
+            text += f".{part}" if text else str(part)
+    return text
