@@ -730,3 +730,185 @@ def test_init_with_a_non_utf8_file_name(tmp_path, capsys):
     if code == 2:
         assert captured.err.startswith("robotol: error: ") and captured.err.count("\n") == 1
     assert sorted(path.name for path in tmp_path.iterdir() if path.name.startswith(".")) == []
+
+
+# --- typos read as numbers, non-regular files, robot-file bounds, checks that validate runs before a run -----------
+
+
+def _usage_error(capsys, argv) -> str:
+    with pytest.raises(SystemExit) as raised:
+        main([str(item) for item in argv])
+    error = capsys.readouterr().err
+    assert raised.value.code == 2
+    assert error.count("\n") == 1 and error.startswith("robotol: error: "), error
+    return error
+
+
+@pytest.mark.parametrize(
+    ("argv", "fragment"),
+    [
+        (["fk", "planar2", "--joints-deg", "1_0", "0"], "argument --joints-deg: '1_0' is not a number"),
+        (["fk", "planar2", "--joints-deg", "nan", "0"], "argument --joints-deg: 'nan' is not a finite number"),
+        (["fk", "planar2", "--joints-deg", "1e999", "0"], "'1e999' is not a finite number"),
+        (["analyze", "data.csv", "--array", "L4", "--factors", "A", "--alpha", "0_1"], "'0_1' is not a number"),
+        (["analyze", "data.csv", "--array", "L4", "--factors", "A", "--alpha", "inf"], "'inf' is not a finite"),
+        (["arrays", "choose", "--levels", "2,2", "--search-limit", "1_0"], "expected a whole number >= 1"),
+        (["run", "study.toml", "--out", "report", "--seed", "1_0"], "expected a whole number in 0 .. 2**63 - 1"),
+    ],
+)
+def test_numbers_on_the_command_line_are_parsed_strictly(work, capsys, argv, fragment):
+    before = _snapshot(work)
+    assert fragment in _usage_error(capsys, argv)
+    assert _snapshot(work) == before
+
+
+@pytest.mark.parametrize(
+    ("argv", "fragment"),
+    [
+        (["analyze", "data.csv", "--array", "L4", "--factors", "A", "--columns", "1_0"], "--columns '1_0'"),
+        (["arrays", "choose", "--levels", "2,1_0"], "--levels '2,1_0'"),
+        (["arrays", "choose", "--levels", "2,2", "--interactions", "1x0_2"], "--interactions '1x0_2'"),
+    ],
+)
+def test_number_lists_on_the_command_line_are_parsed_strictly(work, capsys, argv, fragment):
+    (work / "data.csv").write_text("1,2\n3,4\n5,6\n7,8\n", encoding="utf-8")
+    assert_one_line_error(capsys, argv, fragment, directory=work)
+
+
+def test_a_digit_separator_in_a_csv_cell_is_an_error_not_ten(work, capsys):
+    # float("1_0") is 10: the S/N of run 2 used to change from 18.05 dB to -16.99 dB without a word.
+    (work / "data.csv").write_text("0.1,0.2\n1_0,0.2\n0.1,0.2\n0.1,0.2\n", encoding="utf-8")
+    assert_one_line_error(
+        capsys,
+        ["analyze", "data.csv", "--array", "L4", "--factors", "A,B"],
+        "data.csv: line 2: column 1: '1_0' is not a number",
+        directory=work,
+    )
+
+
+@pytest.mark.parametrize(
+    ("content", "fragment"),
+    [
+        (b"\xef\xbb\xbf1,2\n3,4\n5,6\n7,8\n", None),
+        (b"\x89PNG\r\n\x1a\n\x00\x00\x00\rIHDR", "data.csv: is a binary file, not a measured-data CSV"),
+        ("y1,y2\n1,2\n3,4\n5,6\n7,caf\xe9\n".encode("latin-1"), "data.csv: is not UTF-8 text (byte 23: b'\\xe9')"),
+    ],
+)
+def test_csv_input_follows_the_study_file_rules(work, capsys, content, fragment):
+    (work / "data.csv").write_bytes(content)
+    argv = ["analyze", "data.csv", "--array", "L4", "--factors", "A,B"]
+    if fragment is None:
+        assert main(argv) == 0, capsys.readouterr().err
+        return
+    assert_one_line_error(capsys, argv, fragment, directory=work)
+
+
+@pytest.mark.parametrize(
+    ("argv", "fragment"),
+    [
+        (
+            ["validate", "pipe.toml"],
+            "pipe.toml: cannot read the study file: is a FIFO (named pipe), not a regular file",
+        ),
+        (["robots", "show", "pipe.toml"], "pipe.toml: cannot read robot file: is a FIFO (named pipe), not a regular"),
+        (["analyze", "pipe.toml", "--array", "L4", "--factors", "A"], "pipe.toml: cannot read the file: is a FIFO"),
+    ],
+)
+def test_a_fifo_is_refused_at_once(work, capsys, argv, fragment):
+    # Reading a FIFO without a writer used to block forever.
+    os.mkfifo(work / "pipe.toml")
+    assert_one_line_error(capsys, argv, fragment, directory=work)
+
+
+@pytest.mark.parametrize(
+    ("link", "fragment"),
+    [
+        ("a = 1e308\nalpha_deg = 0.0", "robot.toml:7: links[1].a: got 1e+308; a robot length is at most 1e+100"),
+        ("a = 1.0\nalpha_deg = 1e308", "robot.toml:8: links[1].alpha_deg: got 1e+308; a fixed angle is at most 360"),
+    ],
+)
+def test_robot_file_magnitudes_are_bounded(work, capsys, link, fragment):
+    # fk used to print inf (with a numpy RuntimeWarning) or a meaningless pose, and exit 0.
+    text = ROBOT.format(a="A").replace("a = A\nalpha_deg = 0.0", link)
+    (work / "robot.toml").write_text(text, encoding="utf-8")
+    assert_one_line_error(capsys, ["fk", "robot.toml", "--joints-deg", "0"], fragment, directory=work)
+
+
+def test_robot_file_with_a_byte_order_mark_is_read(work, capsys):
+    (work / "robot.toml").write_bytes(b"\xef\xbb\xbf" + ROBOT.format(a="1.0").encode("utf-8"))
+    assert main(["fk", "robot.toml", "--joints-deg", "0"]) == 0
+    assert "p (m): 1.000000 0.000000 0.000000" in capsys.readouterr().out
+
+
+def test_a_factor_name_that_reads_as_an_interaction_is_refused_by_validate(work, capsys):
+    # validate said OK and run failed at the end with "term ... is ambiguous" and no FILE:LINE.
+    text = STUDY.replace('parameter = "a1"\n', 'parameter = "a1"\nname = "theta1xtheta2"\n').replace(
+        "[estimators.taguchi]", '[[factors]]\nparameter = "theta2"\ntolerances_deg = [0.15, 0.3]\n[estimators.taguchi]'
+    )
+    _write(work, "named.toml", text)
+    for command in (["validate", "named.toml"], ["run", "named.toml", "--out", "report"]):
+        assert_one_line_error(
+            capsys,
+            command,
+            'named.toml:11: factors[1].name: got "theta1xtheta2"; it reads as the interaction theta1 x theta2',
+            directory=work,
+        )
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "fragment"),
+    [
+        (
+            "tolerances = [0.015, 0.03]",
+            "tolerances = [1e-300, 0.03]",
+            "study.toml:11: factors[1].tolerances[1]: got 1e-300; a length tolerance must be at least 1.8e-11 cm",
+        ),
+        (
+            "tolerances_deg = [0.15, 0.3]",
+            "tolerances_deg = [1e-300, 0.3]",
+            "study.toml:14: factors[2].tolerances_deg[1]: got 1e-300; an angle tolerance must be at least 5.73e-11 deg",
+        ),
+    ],
+)
+def test_tolerances_too_small_to_represent_are_refused_by_validate(work, capsys, old, new, fragment):
+    # run used to fail at the end with "S/N ... is not finite".
+    (work / "study.toml").write_text(STUDY.replace(old, new), encoding="utf-8")
+    for command in (["validate", "study.toml"], ["run", "study.toml", "--out", "report"]):
+        assert_one_line_error(capsys, command, fragment, directory=work)
+
+
+SEVEN_FACTORS = [f"theta{index}" for index in range(1, 7)] + ["a2"]
+
+
+def test_the_array_search_limit_is_a_study_key_named_in_study_words(work, capsys):
+    factors = "".join(
+        f'[[factors]]\nparameter = "{name}"\n{"tolerances" if name == "a2" else "tolerances_deg"} = [0.01, 0.02]\n'
+        for name in SEVEN_FACTORS
+    )
+    pairs = ", ".join(f'["{a}", "{b}"]' for index, a in enumerate(SEVEN_FACTORS) for b in SEVEN_FACTORS[index + 1 :])
+    text = (
+        'schema_version = 1\n[study]\nname = "limit"\n[robot]\nbuiltin = "puma560"\n[[poses]]\n'
+        f'joints_deg = [0, 10, 20, 0, 30, 0]\n{factors}[design.inner]\narray = "auto"\nsearch_limit = 10\n'
+        f"interactions = [{pairs}]\n[estimators.analytic]\n"
+    )
+    _write(work, "limit.toml", text)
+    error = assert_one_line_error(
+        capsys, ["validate", "limit.toml"], "hit the limit of 10 placements", "search_limit = 100", directory=work
+    )
+    assert "on_limit" not in error and "search_limit=" not in error
+    _write(work, "named.toml", text.replace('array = "auto"', 'array = "L64"'))
+    assert_one_line_error(
+        capsys, ["validate", "named.toml"], 'design.inner.search_limit: applies to array = "auto"', directory=work
+    )
+
+
+def test_arrays_choose_names_its_flag_when_the_search_limit_is_hit(work, capsys):
+    interactions = ",".join(f"{a}x{b}" for a in range(1, 8) for b in range(a + 1, 8))
+    error = assert_one_line_error(
+        capsys,
+        ["arrays", "choose", "--levels", "2,2,2,2,2,2,2", "--interactions", interactions, "--search-limit", "10"],
+        "hit the limit of 10 placements",
+        "raise it with --search-limit",
+        directory=work,
+    )
+    assert "on_limit" not in error and "search_limit=" not in error

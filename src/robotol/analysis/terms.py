@@ -29,6 +29,12 @@ def _split_on_x(text: str, names: set[str]) -> list[list[str]]:
     return results
 
 
+def interaction_readings(text: str, factor_names: Sequence[str]) -> list[list[str]]:
+    """Every way ``text`` reads as an interaction of two or more of ``factor_names`` joined with ``x``
+    (``"theta1xtheta2"`` with factors theta1 and theta2 -> ``[["theta1", "theta2"]]``)."""
+    return [split for split in _split_on_x(text, set(factor_names)) if len(split) > 1]
+
+
 def parse_term(term: str | Sequence[str], factor_names: Sequence[str]) -> Term:
     """Parse ``term`` (text such as ``"AxB"`` or a sequence of factor names) into a sorted index tuple."""
     names = list(factor_names)

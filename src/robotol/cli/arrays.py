@@ -13,7 +13,7 @@ import argparse
 
 from robotol.cli._arguments import positive_integer
 from robotol.cli._output import add_format_option, print_json
-from robotol.design.assignment import DEFAULT_SEARCH_LIMIT, Assignment, choose_array
+from robotol.design.assignment import DEFAULT_SEARCH_LIMIT, Assignment, SearchLimitError, choose_array
 from robotol.design.catalogue import catalogue_names, get_array
 from robotol.design.interactions import interaction_table
 from robotol.errors import DesignError
@@ -153,9 +153,14 @@ def _placement_text(assignment: Assignment) -> list[str]:
 
 def _choose(arguments: argparse.Namespace) -> int:
     levels = _parse_levels(arguments.levels)
-    assignment = choose_array(
-        levels, _parse_interactions(arguments.interactions, len(levels)), search_limit=arguments.search_limit
-    )
+    try:
+        assignment = choose_array(
+            levels, _parse_interactions(arguments.interactions, len(levels)), search_limit=arguments.search_limit
+        )
+    except SearchLimitError as error:
+        raise DesignError(
+            f"{error.problem}; raise it with --search-limit (now {error.limit}, e.g. --search-limit {error.limit * 10})"
+        ) from None
     if arguments.format == "json":
         print_json(
             {

@@ -47,6 +47,21 @@ _TOLERANCE = 1e-9
 _WHOLE_POOL = 400
 
 
+class SearchLimitError(DesignError):
+    """The array search hit ``search_limit`` before settling whether a smaller array fits.
+
+    ``problem`` says what happened (without advice); the message adds the Python API's advice. A caller with its
+    own words for the limit (``--search-limit`` on the command line, a study key) words the advice from ``problem``
+    and ``limit``.
+    """
+
+    def __init__(self, problem: str, *, limit: int, unsettled: tuple[str, ...]) -> None:
+        super().__init__(f"{problem}; raise search_limit, or pass on_limit='continue' to accept a larger array")
+        self.problem = problem
+        self.limit = limit
+        self.unsettled = unsettled
+
+
 @dataclass(frozen=True)
 class FactorPlacement:
     """Where one factor sits.
@@ -253,10 +268,11 @@ def choose_array(
             smaller = tuple(name for name in unsettled if get_array(name).runs < runs)
             return search.assignment(placements, smaller)
         if unsettled and on_limit == "error":
-            raise DesignError(
-                f"the search for levels {list(counts)} with interactions {requested} hit search_limit="
-                f"{search_limit} placements in {', '.join(unsettled)} without settling whether it fits; raise "
-                f"search_limit, or pass on_limit='continue' to accept a larger array"
+            raise SearchLimitError(
+                f"the search for levels {list(counts)} with interactions {requested} hit the limit of "
+                f"{search_limit} placements in {', '.join(unsettled)} without settling whether it fits",
+                limit=int(search_limit),
+                unsettled=tuple(unsettled),
             )
     reason = (
         "no array with enough degrees of freedom offers columns of the needed levels without confounding a requested "

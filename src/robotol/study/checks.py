@@ -12,6 +12,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from itertools import pairwise
 
+from robotol.analysis.terms import interaction_readings
 from robotol.study.problems import StudyProblem, format_value
 from robotol.study.schema import RESPONSE_NAMES, StudyConfig
 
@@ -137,6 +138,19 @@ def _check_factors(config: StudyConfig) -> None:
                 f"got {format_value(name)}; already the name of factor {clash + 1}",
             )
         names[name] = index
+    # A display name must not read as an interaction of other factors: "theta1xtheta2" would make the ANOVA term
+    # names ambiguous at the end of a run.
+    all_names = factor_names(config)
+    for index, name in enumerate(all_names):
+        others = [other for position, other in enumerate(all_names) if position != index]
+        readings = interaction_readings(name, others)
+        if readings:
+            key = "name" if config.factors[index].name else "parameter"
+            raise StudyProblem(
+                ("factors", index, key),
+                f"got {format_value(name)}; it reads as the interaction {' x '.join(readings[0])} of other factors; "
+                "choose a name that is not other factors' names joined with 'x'",
+            )
     # A display name must not be another factor's parameter: "theta1" would then mean two factors.
     for index, factor in enumerate(config.factors):
         if factor.name and factor.name != factor.parameter and factor.name in parameters:
@@ -177,6 +191,10 @@ def _check_design(config: StudyConfig) -> None:
     if inner.array in (FULL_FACTORIAL, AUTO) and inner.columns is not None:
         raise StudyProblem(
             ("design", "inner", "columns"), f"columns apply to a named orthogonal array, not {inner.array!r}"
+        )
+    if inner.array != AUTO and "search_limit" in inner.model_fields_set:
+        raise StudyProblem(
+            ("design", "inner", "search_limit"), f'applies to array = "auto" (the array search), not {inner.array!r}'
         )
     _check_columns(inner.columns, ("design", "inner", "columns"), len(names))
     _check_pairs(inner.interactions, ("design", "inner", "interactions"), names)

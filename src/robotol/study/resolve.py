@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from robotol.analysis import anova, loosest_case
-from robotol.design.assignment import choose_array
+from robotol.design.assignment import SearchLimitError, choose_array
 from robotol.design.catalogue import get_array
 from robotol.design.factors import ToleranceFactor, tolerance_factor
 from robotol.design.inner import InnerDesign, inner_design
@@ -35,6 +35,9 @@ from robotol.study.loader import StudyFile
 from robotol.study.problems import format_value
 from robotol.study.schema import AnalysisSection
 
+MIN_RELATIVE_TOLERANCE = 1e-12
+"""Smallest tolerance relative to the arm's size (a length tolerance over the reach bound, an angle tolerance in
+radians): about 4500 float64 steps, so the pose errors keep three significant digits through the round-off."""
 INLINE_ORIGIN = "robot.inline"
 
 
@@ -301,6 +304,31 @@ def _check_length_tolerances(
             )
 
 
+def _check_representable_tolerances(
+    study: StudyFile, robot: Robot, path: tuple[str | int, ...], tolerances: tuple[float, ...], *, is_angle: bool
+) -> None:
+    """A tolerance must be large enough for its pose errors to be represented: the estimators perturb positions of
+    the arm's size, and a deviation below about 1e-16 of it vanishes in round-off (far below, its square underflows
+    to zero), so the S/N would come out infinite at the end of the run."""
+    reach = length_scale(robot)
+    if is_angle:
+        bound, unit, what = math.degrees(MIN_RELATIVE_TOLERANCE), "deg", "an angle tolerance"
+    else:
+        bound, unit, what = MIN_RELATIVE_TOLERANCE * reach, robot.length_unit, "a length tolerance"
+    for position, value in enumerate(tolerances):
+        if value < bound:
+            scale = (
+                f"{MIN_RELATIVE_TOLERANCE:g} rad"
+                if is_angle
+                else f"{MIN_RELATIVE_TOLERANCE:g} of the reach bound {reach:.6g} {robot.length_unit}"
+            )
+            raise study.error(
+                (*path, position),
+                f"got {format_value(value)}; {what} must be at least {bound:.3g} {unit} ({scale}) for robot "
+                f"{robot.name!r}: smaller deviations vanish in the round-off of the computed poses",
+            )
+
+
 def _factors(study: StudyFile, robot: Robot) -> tuple[ToleranceFactor, ...]:
     factors = []
     valid = robot.parameter_names()
@@ -322,6 +350,8 @@ def _factors(study: StudyFile, robot: Robot) -> tuple[ToleranceFactor, ...]:
         values = section.tolerances_deg if section.tolerances_deg is not None else section.tolerances
         if section.tolerances is not None:
             _check_length_tolerances(study, robot, (*path, "tolerances"), section.tolerances)
+        key = "tolerances" if section.tolerances is not None else "tolerances_deg"
+        _check_representable_tolerances(study, robot, (*path, key), values, is_angle=key == "tolerances_deg")
         try:
             factors.append(tolerance_factor(section.parameter, values, name=section.name or section.parameter))
         except RobotolError as error:
@@ -400,8 +430,15 @@ def inner_placement(study: StudyFile, inner: InnerDesign) -> Placement:
 
 def _assignment(study: StudyFile, factors: tuple[ToleranceFactor, ...]):
     pairs = _interaction_pairs(study, factors)
+    limit = study.config.design.inner.search_limit
     try:
-        return choose_array([factor.levels for factor in factors], pairs)
+        return choose_array([factor.levels for factor in factors], pairs, search_limit=limit)
+    except SearchLimitError as error:
+        raise study.error(
+            ("design", "inner", "array"),
+            f"{error.problem}; raise it with the key search_limit in [design.inner] (now {error.limit}, e.g. "
+            f"search_limit = {error.limit * 10}), as robotol arrays choose --search-limit does",
+        ) from None
     except RobotolError as error:
         raise study.error(("design", "inner", "array"), str(error)) from None
 

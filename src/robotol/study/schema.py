@@ -21,12 +21,15 @@ from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
+from robotol.design.assignment import DEFAULT_SEARCH_LIMIT
 from robotol.study.optimize_section import OptimizeSection
 
 SCHEMA_VERSION = 1
 ESTIMATOR_NAMES: tuple[str, ...] = ("taguchi", "montecarlo", "analytic")
 MIN_SAMPLES = 100
 MAX_SAMPLES = 100_000_000
+MAX_SEARCH_LIMIT = 10**9
+"""Largest ``[design.inner] search_limit`` (hours of search)."""
 
 FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
 PositiveFloat = Annotated[float, Field(gt=0.0, allow_inf_nan=False)]
@@ -97,12 +100,14 @@ class InnerDesignSection(_Section):
     ``"auto"`` takes the smallest catalogue array that holds every factor and keeps the ``interactions`` (pairs
     of factor names) free of main effects. With a named array, ``columns`` (1-based, one per factor) assigns the
     factors; without it the first fitting columns are used (or, with ``interactions``, the assignment that keeps
-    them free). The ANOVA fits these interactions, plus any listed in ``[analysis]``.
+    them free). The ANOVA fits these interactions, plus any listed in ``[analysis]``. ``search_limit``: the most
+    placements ``"auto"`` tries per array (as ``robotol arrays choose --search-limit``).
     """
 
     array: Annotated[str, Field(min_length=1)] = "full-factorial"
     columns: tuple[Column, ...] | None = None
     interactions: tuple[tuple[Name, Name], ...] = ()
+    search_limit: Annotated[int, Field(ge=1, le=MAX_SEARCH_LIMIT)] = DEFAULT_SEARCH_LIMIT
 
 
 class OuterDesignSection(_Section):
