@@ -95,3 +95,18 @@ def test_bad_input_exits_2_with_one_line(tmp_path, capsys, content, argv, messag
     assert captured.out == ""
     assert captured.err.startswith("robotol: error: ") and captured.err.count("\n") == 1
     assert message in captured.err
+
+
+def test_the_default_columns_say_which_effects_are_aliased(tmp_path, capsys):
+    # Three factors on columns 1, 2, 3 of L8: the third sits on the AxB column.
+    path = tmp_path / "data.csv"
+    path.write_text("1,2\n3,4\n5,6\n7,8\n1,2\n3,4\n5,6\n7,8\n", encoding="utf-8")
+    assert main(["analyze", str(path), "--array", "L8", "--factors", "A,B,C"]) == 0
+    assert "aliases (effect = two-factor interactions on its columns): A = BxC; B = AxC; C = AxB" in (
+        capsys.readouterr().out
+    )
+    document = _json(capsys, str(path), "--array", "L8", "--factors", "A,B,C")
+    assert {"effect": "C", "aliased_with": ["AxB"]} in document["aliases"]
+    free = _json(capsys, str(path), "--array", "L8", "--factors", "A,B,C", "--columns", "1,2,4")
+    assert free["aliases"] == []
+    assert _json(capsys, str(path), "--array", "full-factorial", "--factors", "A,B,C")["aliases"] is None

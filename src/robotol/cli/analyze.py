@@ -2,7 +2,8 @@
 
 DATA.csv has one row per run of the (inner) array and one column per repeated measurement (format in
 ``robotol.analysis.measured``). Factors go on the array's columns 1, 2, 3, ... in order unless ``--columns`` gives
-them (1-based). ``--array full-factorial`` uses the full factorial of ``--levels`` (default 2 levels per factor),
+them (1-based); the output lists the effects that share a column with a two-factor interaction (``aliases``).
+``--array full-factorial`` uses the full factorial of ``--levels`` (default 2 levels per factor),
 first factor slowest. Interactions are computed from the level table directly (any balanced design); an interaction
 aliased with another term is refused with a one-line error.
 
@@ -20,6 +21,7 @@ import numpy as np
 from robotol.analysis import (
     anova,
     measured_sn,
+    parse_term,
     predict,
     read_measurements,
     response_table,
@@ -27,6 +29,7 @@ from robotol.analysis import (
 from robotol.cli._arguments import number
 from robotol.cli._output import add_format_option, print_json
 from robotol.design import full_factorial, get_array
+from robotol.design.resolution import describe_placement
 from robotol.errors import DesignError
 from robotol.evaluate.sn import SN_KINDS
 from robotol.files import parse_integer
@@ -111,6 +114,19 @@ def _level_table(arguments: argparse.Namespace, factors: list[str]) -> tuple[str
     return array.name, array.table[:, [column - 1 for column in columns]], columns
 
 
+def _aliases(arguments: argparse.Namespace, factors: list[str], columns: list[int] | None) -> list[dict] | None:
+    """The effects that share columns with unrequested two-factor interactions (None for a full factorial)."""
+    if columns is None:
+        return None
+    pairs = []
+    for item in _split(arguments.interactions):
+        term = parse_term(item, factors)
+        if len(term) == 2:
+            pairs.append(term)
+    placement = describe_placement(get_array(arguments.array), [column - 1 for column in columns], pairs, names=factors)
+    return [{"effect": alias.effect, "aliased_with": list(alias.aliased_with)} for alias in placement.aliases]
+
+
 def _number(value: float) -> float | None:
     return None if value is None or not math.isfinite(value) else float(value)
 
@@ -136,6 +152,7 @@ def _run(arguments: argparse.Namespace) -> int:
     document = {
         "data": str(arguments.data),
         "array": array_name,
+        "aliases": _aliases(arguments, factors, columns),
         "factors": [
             {"name": name, "column": None if columns is None else columns[index]} for index, name in enumerate(factors)
         ],

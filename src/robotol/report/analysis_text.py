@@ -14,6 +14,19 @@ def _cell(value: float | None, width: int = 10, digits: int = 4) -> str:
     return f"{'-':>{width}}" if value is None else f"{value:>{width}.{digits}f}"
 
 
+def _alias_lines(aliases: list[Mapping[str, Any]] | None) -> list[str]:
+    # On an orthogonal array a factor's column may also carry an interaction of two others: say so, as the study
+    # report does, since its effect then reads as that factor's.
+    if aliases is None:
+        return []
+    if not aliases:
+        return ["aliases: none (no main effect or requested interaction shares a column with a two-factor interaction)"]
+    return [
+        "aliases (effect = two-factor interactions on its columns): "
+        + "; ".join(f"{alias['effect']} = {' = '.join(alias['aliased_with'])}" for alias in aliases)
+    ]
+
+
 def analysis_text(document: Mapping[str, Any]) -> str:
     """Header, S/N per run, response table, ANOVA (pooling, warnings, Lenth, significant terms), prediction."""
     lines = [
@@ -24,6 +37,7 @@ def analysis_text(document: Mapping[str, Any]) -> str:
             for factor in document["factors"]
         ),
         f"S/N: {document['sn_kind']}-the-better (dB)",
+        *_alias_lines(document.get("aliases")),
         "",
         "S/N per run:",
         "  " + "  ".join(f"{index + 1}: {value:.4f}" for index, value in enumerate(document["sn"])),
