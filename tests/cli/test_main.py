@@ -6,7 +6,7 @@ import sys
 import pytest
 
 import robotol
-from robotol.cli import main
+from robotol.cli import build_parser, main
 
 
 def test_version_flag_prints_package_version(capsys):
@@ -70,3 +70,24 @@ def test_help_and_unknown_commands_still_list_every_subcommand(capsys):
     assert raised.value.code == 2
     error = capsys.readouterr().err
     assert "'paper'" in error and "'run'" in error and error.count("\n") == 1
+
+
+@pytest.mark.parametrize("command", ["fk", "robots", "arrays", "run", "validate", "analyze"])
+def test_every_subcommand_has_a_description_in_its_help(capsys, command):
+    parser = build_parser((command,))
+    subparser = parser._subparsers._group_actions[0].choices[command]
+    assert subparser.description and len(subparser.description) > 40
+    assert any(action.help for action in parser._subparsers._group_actions[0]._choices_actions)
+
+
+def test_joints_deg_help_says_prismatic_joints_take_the_length_unit(capsys):
+    with pytest.raises(SystemExit):
+        main(["fk", "--help"])
+    help_text = " ".join(capsys.readouterr().out.split())
+    assert "the robot's length unit (robotol robots show NAME) for a prismatic joint" in help_text
+
+
+def test_run_help_offers_a_seed(capsys):
+    with pytest.raises(SystemExit):
+        main(["run", "--help"])
+    assert "--seed N" in capsys.readouterr().out

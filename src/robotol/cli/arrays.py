@@ -23,7 +23,11 @@ from robotol.files import parse_integer
 def register(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``arrays`` subcommand and its actions."""
     parser = subparsers.add_parser(
-        "arrays", help="orthogonal arrays: list, show, interaction tables, choose an array and assign columns"
+        "arrays",
+        help="orthogonal arrays: list, show, interaction tables, choose an array and assign columns",
+        description="The orthogonal-array catalogue: arrays list, arrays show NAME (1-based levels), arrays "
+        "interactions NAME (the triangular table), arrays choose --levels ... [--interactions ...] (the smallest "
+        "array that holds the factors with the interactions kept free, and its column assignment).",
     )
     actions = parser.add_subparsers(dest="arrays_action", metavar="ACTION")
     parser.set_defaults(handler=_missing_action)

@@ -14,7 +14,13 @@ from robotol.kinematics import forward_kinematics, load_robot, rpy_angles
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``fk`` subcommand."""
-    parser = subparsers.add_parser("fk", help="forward kinematics: the end-effector pose at given joint values")
+    parser = subparsers.add_parser(
+        "fk",
+        help="forward kinematics: the end-effector pose at given joint values",
+        description="Print the end-effector pose (rotation matrix, position in the robot's length unit, roll-pitch-yaw "
+        "angles in degrees) of a built-in robot or a robot file at the given joint values. Revolute joints take "
+        "degrees, prismatic joints the robot's length unit; values outside the joint limits are refused.",
+    )
     parser.add_argument("robot", metavar="NAME", help="built-in robot name or path to a robot TOML file")
     parser.add_argument(
         "--joints-deg",
@@ -23,7 +29,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         type=number,
         nargs="+",
         required=True,
-        help="joint values: degrees for revolute joints, the robot's length unit for prismatic joints",
+        help="one value per joint: degrees for a revolute joint, the robot's length unit (robotol robots show NAME) "
+        "for a prismatic joint",
     )
     add_format_option(parser)
     parser.set_defaults(handler=_run)

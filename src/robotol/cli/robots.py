@@ -14,7 +14,13 @@ from robotol.kinematics import Robot, builtin_robot_names, load_robot
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``robots`` subcommand."""
-    parser = subparsers.add_parser("robots", help="list the built-in robots or show one robot's DH table")
+    parser = subparsers.add_parser(
+        "robots",
+        help="list the built-in robots or show one robot's DH table",
+        description="robots list: the built-in robots with their joint counts, conventions and sources. robots show "
+        "NAME: one robot's DH table with units, joint limits and provenance (NAME is a built-in robot or a robot "
+        "TOML file; docs/robot-files.md describes the format).",
+    )
     actions = parser.add_subparsers(dest="robots_action", metavar="ACTION")
     listing = actions.add_parser("list", help="list the built-in robots")
     add_format_option(listing)
