@@ -119,3 +119,24 @@ def test_series_columns_use_one_format_and_printed_columns_the_papers_decimals(c
     assert all("e-" in row[2] for row in residual.rows)
     three_sigma = _series_table(anomalies[7])
     assert three_sigma.rows[0][-1] == "25.08" and three_sigma.rows[0][1] == f"{anomalies[7].series[0].values[0]:.4f}"
+
+
+def test_table4_is_split_to_fit_the_page_in_markdown_and_html(comparison):
+    from robotol.report.document import TableBlock, render_html, render_markdown
+    from robotol.report.paper_report import MAX_PAGE_COLUMNS, paper_document
+
+    document = paper_document(comparison, figures=())
+    tables = [block.table for block in document.blocks if isinstance(block, TableBlock)]
+    assert all(len(table.columns) <= MAX_PAGE_COLUMNS for table in tables), [len(t.columns) for t in tables]
+    parts = [table for table in tables if table.name.startswith("paper_table4")]
+    assert [table.name for table in parts] == ["paper_table4", "paper_table4_differences"]
+    full = _case_table(comparison.case_tables["4"])
+    shown = [column.name for column in parts[0].columns] + [column.name for column in parts[1].columns[1:]]
+    assert shown == [column.name for column in full.columns]
+    assert all(part.columns[0].name == "case" and len(part.rows) == len(full.rows) for part in parts)
+    # No Markdown table row is wider than a page's worth of columns.
+    for line in render_markdown(document).splitlines():
+        if line.startswith("|"):
+            assert line.count("|") - 1 <= MAX_PAGE_COLUMNS, line[:80]
+    html = render_html(document)
+    assert 'id="table-paper_table4"' in html and 'id="table-paper_table4_differences"' in html

@@ -48,6 +48,10 @@ _TITLE = (
 )
 
 
+MAX_PAGE_COLUMNS = 13
+"""Widest case table shown in one piece (Tables 1 and 3); a wider one (Table 4) is shown in two parts."""
+
+
 def _db(value: float, decimals: int = 4) -> str:
     return "" if value is None or not math.isfinite(value) else f"{value:.{decimals}f}"
 
@@ -430,9 +434,28 @@ def paper_findings(comparison: PaperComparison) -> tuple[str, ...]:
     )
 
 
+def _page_parts(table: ResultTable) -> tuple[ResultTable, ...]:
+    """A case table split so that each part fits a page: the S/N values, then (repeating the case column) the
+    differences from the paper. Table 4 has 15 columns, wider than a printed page or a Markdown viewer."""
+    if len(table.columns) <= MAX_PAGE_COLUMNS:
+        return (table,)
+    names = [column.name for column in table.columns]
+    split = names.index("robotol analytic") + 1
+    first = ResultTable(
+        table.name, table.title, table.columns[:split], tuple(row[:split] for row in table.rows), table.note
+    )
+    second = ResultTable(
+        f"{table.name}_differences",
+        f"{table.title} (continued: robotol against the paper, by case)",
+        (table.columns[0], *table.columns[split:]),
+        tuple((row[0], *row[split:]) for row in table.rows),
+    )
+    return (first, second)
+
+
 def _section_case(table: CaseTableComparison, figures: dict[str, Figure]) -> list[Block]:
     heading = f"Table {table.table}: {_STUDY_NAMES[table.printed.study]}, {table.printed.response}"
-    blocks: list[Block] = [Heading(heading), TableBlock(_case_table(table))]
+    blocks: list[Block] = [Heading(heading), *(TableBlock(part) for part in _page_parts(_case_table(table)))]
     if f"table{table.table}" in figures:
         blocks.append(FigureBlock(figures[f"table{table.table}"]))
     return blocks

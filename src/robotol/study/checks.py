@@ -192,7 +192,7 @@ def _check_design(config: StudyConfig) -> None:
         raise StudyProblem(
             ("design", "inner", "columns"), f"columns apply to a named orthogonal array, not {inner.array!r}"
         )
-    if inner.array != AUTO and "search_limit" in inner.model_fields_set:
+    if inner.array != AUTO and inner.search_limit is not None:
         raise StudyProblem(
             ("design", "inner", "search_limit"), f'applies to array = "auto" (the array search), not {inner.array!r}'
         )

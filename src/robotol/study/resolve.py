@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from robotol.analysis import anova, loosest_case
-from robotol.design.assignment import SearchLimitError, choose_array
+from robotol.design.assignment import DEFAULT_SEARCH_LIMIT, SearchLimitError, choose_array
 from robotol.design.catalogue import get_array
 from robotol.design.factors import ToleranceFactor, tolerance_factor
 from robotol.design.inner import InnerDesign, inner_design
@@ -430,7 +430,7 @@ def inner_placement(study: StudyFile, inner: InnerDesign) -> Placement:
 
 def _assignment(study: StudyFile, factors: tuple[ToleranceFactor, ...]):
     pairs = _interaction_pairs(study, factors)
-    limit = study.config.design.inner.search_limit
+    limit = study.config.design.inner.search_limit or DEFAULT_SEARCH_LIMIT
     try:
         return choose_array([factor.levels for factor in factors], pairs, search_limit=limit)
     except SearchLimitError as error:

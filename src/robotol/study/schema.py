@@ -21,7 +21,6 @@ from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
-from robotol.design.assignment import DEFAULT_SEARCH_LIMIT
 from robotol.study.optimize_section import OptimizeSection
 
 SCHEMA_VERSION = 1
@@ -101,13 +100,14 @@ class InnerDesignSection(_Section):
     of factor names) free of main effects. With a named array, ``columns`` (1-based, one per factor) assigns the
     factors; without it the first fitting columns are used (or, with ``interactions``, the assignment that keeps
     them free). The ANOVA fits these interactions, plus any listed in ``[analysis]``. ``search_limit``: the most
-    placements ``"auto"`` tries per array (as ``robotol arrays choose --search-limit``).
+    placements ``"auto"`` tries per array (as ``robotol arrays choose --search-limit``; default
+    ``DEFAULT_SEARCH_LIMIT``).
     """
 
     array: Annotated[str, Field(min_length=1)] = "full-factorial"
     columns: tuple[Column, ...] | None = None
     interactions: tuple[tuple[Name, Name], ...] = ()
-    search_limit: Annotated[int, Field(ge=1, le=MAX_SEARCH_LIMIT)] = DEFAULT_SEARCH_LIMIT
+    search_limit: Annotated[int, Field(ge=1, le=MAX_SEARCH_LIMIT)] | None = None
 
 
 class OuterDesignSection(_Section):
