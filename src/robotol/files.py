@@ -1,6 +1,6 @@
 """Reading user input: files without trusting their size or kind, and numbers typed by users.
 
-Public names: ``read_bounded``, ``parse_number``, ``parse_integer``, ``NUMBER_FORM``.
+Public names: ``read_bounded``, ``decode_text``, ``parse_number``, ``parse_integer``, ``NUMBER_FORM``.
 """
 
 from __future__ import annotations
@@ -56,6 +56,23 @@ def parse_integer(text: str) -> int:
     if not _INTEGER.fullmatch(stripped):
         raise ValueError(f"{text!r} is not a whole number")
     return int(stripped)
+
+
+def decode_text(content: bytes, kind: str) -> str:
+    """The UTF-8 text of a user file's ``content``, without a leading byte-order mark.
+
+    ``kind`` names what the file should be (``"a TOML study file"``); it words the ``ValueError`` raised for a
+    binary file (a NUL byte) or bytes that are not UTF-8 (with the byte position), the same rule for every input.
+    """
+    if b"\x00" in content:
+        raise ValueError(f"is a binary file, not {kind}")
+    try:
+        text = content.decode("utf-8")
+    except UnicodeDecodeError as error:
+        bad = content[error.start : error.start + 1]
+        raise ValueError(f"is not UTF-8 text (byte {error.start}: {bad!r}); {kind} is UTF-8 text") from None
+    # Some editors and spreadsheet programs write a byte-order mark; it is not part of the content.
+    return text.removeprefix("\ufeff")
 
 
 def read_bounded(path: str | os.PathLike[str], limit: int) -> bytes | None:

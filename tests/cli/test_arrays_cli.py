@@ -109,7 +109,8 @@ def test_choose_search_limit_is_validated_and_used(capsys):
         == 2
     )
     error = capsys.readouterr().err
-    assert error.startswith("robotol: error: ") and "search_limit=10" in error and error.count("\n") == 1
+    assert error.startswith("robotol: error: ") and error.count("\n") == 1
+    assert "raise it with --search-limit (now 10" in error
     with pytest.raises(SystemExit) as raised:
         main(["arrays", "choose", "--levels", "2,2", "--search-limit", "0"])
     assert raised.value.code == 2

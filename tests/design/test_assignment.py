@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from robotol.design.assignment import choose_array
+from robotol.design.assignment import SearchLimitError, choose_array
 from robotol.errors import DesignError
 
 
@@ -81,8 +81,10 @@ def test_nothing_fits_says_why(levels, interactions, message):
 
 
 def test_search_limit_is_an_error_by_default():
-    with pytest.raises(DesignError, match="search_limit=3 placements in L18"):
+    with pytest.raises(SearchLimitError, match=r"hit the limit of 3 placements in L18.*raise search_limit") as raised:
         choose_array([3, 3, 2, 3, 2], [(1, 3), (0, 2), (0, 4)], search_limit=3)
+    assert isinstance(raised.value, DesignError)
+    assert raised.value.limit == 3 and "L18(2^1 3^7)" in raised.value.unsettled
 
 
 def test_search_limit_can_be_a_flag_on_the_result():

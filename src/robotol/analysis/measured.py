@@ -26,7 +26,7 @@ import numpy as np
 
 from robotol.errors import DataFileError
 from robotol.evaluate.sn import signal_to_noise, validate_sn_kind
-from robotol.files import parse_number, read_bounded
+from robotol.files import decode_text, parse_number, read_bounded
 
 MAX_FILE_BYTES = 64 * 2**20
 """Largest measured-data file read, bytes (64 MiB: millions of measurements)."""
@@ -81,17 +81,10 @@ def _decoded_text(path: str | os.PathLike[str], source: str) -> str:
         raise DataFileError(
             f"{source}: larger than {MAX_FILE_BYTES // 2**20} MiB; a measured-data CSV has one row per run"
         )
-    if b"\x00" in content:
-        raise DataFileError(f"{source}: is a binary file, not a measured-data CSV")
     try:
-        text = content.decode("utf-8")
-    except UnicodeDecodeError as error:
-        raise DataFileError(
-            f"{source}: is not UTF-8 text (byte {error.start}: {content[error.start : error.start + 1]!r}); "
-            "a measured-data CSV is UTF-8 text"
-        ) from None
-    # A byte-order mark (written by some spreadsheet programs) is not part of the first cell.
-    return text.removeprefix("\ufeff")
+        return decode_text(content, "a measured-data CSV")
+    except ValueError as error:
+        raise DataFileError(f"{source}: {error}") from None
 
 
 def read_measurements(path: str | os.PathLike[str], runs: int | None = None) -> Measurements:

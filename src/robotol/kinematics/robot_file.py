@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 
 from robotol.errors import KinematicsError, RobotFileError, UnknownNameError
-from robotol.files import read_bounded
+from robotol.files import decode_text, read_bounded
 from robotol.kinematics.metrics import rotation_from_rpy
 from robotol.kinematics.robot import CONVENTIONS, JOINT_TYPES, Robot
 from robotol.locate import KeyPath, format_key_path, line_of
@@ -259,15 +259,8 @@ def load_robot(name_or_path: str | Path) -> Robot:
         raise RobotFileError(
             f"{shown}: cannot read robot file: larger than {MAX_ROBOT_FILE_BYTES // 2**20} MiB, not a robot description"
         )
-    # The same rules and words as for study files.
-    if b"\x00" in content:
-        raise RobotFileError(f"{shown}: cannot read robot file: is a binary file, not a TOML robot file")
     try:
-        text = content.decode("utf-8")
-    except UnicodeDecodeError as error:
-        raise RobotFileError(
-            f"{shown}: cannot read robot file: is not UTF-8 text (byte {error.start}: "
-            f"{content[error.start : error.start + 1]!r}); a robot file is TOML in UTF-8"
-        ) from None
-    text = text.removeprefix("\ufeff")
+        text = decode_text(content, "a TOML robot file")
+    except ValueError as error:
+        raise RobotFileError(f"{shown}: cannot read robot file: {error}") from None
     return robot_from_mapping(_parse_toml(text, str(path)), origin=str(path), text=text)

@@ -20,7 +20,7 @@ from typing import Any
 from pydantic import BaseModel, ValidationError
 
 from robotol.errors import StudyFileError
-from robotol.files import read_bounded
+from robotol.files import decode_text, read_bounded
 from robotol.locate import line_of
 from robotol.study.checks import check_config
 from robotol.study.problems import StudyProblem, format_value, located_error
@@ -121,15 +121,10 @@ def read_study(path: str | os.PathLike[str]) -> StudyFile:
     except OSError as error:
         reason = error.strerror or str(error)
         raise StudyFileError(f"{origin}: cannot read the study file: {reason}") from None
-    if b"\x00" in data:
-        raise StudyFileError(f"{origin}: is a binary file, not a TOML study file")
     try:
-        text = data.decode("utf-8")
-    except UnicodeDecodeError as error:
-        raise StudyFileError(
-            f"{origin}: is not UTF-8 text (byte {error.start}: {data[error.start : error.start + 1]!r}); "
-            "a study file is TOML in UTF-8"
-        ) from None
+        text = decode_text(data, "a TOML study file")
+    except ValueError as error:
+        raise StudyFileError(f"{origin}: {error}") from None
     study = study_from_text(text, origin=origin, base_directory=file.resolve().parent)
     return StudyFile(
         origin=origin,
