@@ -2,7 +2,7 @@
 
 import pytest
 
-from robotol.atomic import atomic_directory, write_text_atomic
+from robotol.atomic import MARKER_NAME, atomic_directory, write_text_atomic
 from robotol.errors import OutputError
 
 
@@ -24,17 +24,22 @@ def test_non_empty_directory_refused_without_force(tmp_path):
     assert (target / "keep.txt").read_text() == "precious"
 
 
+def _robotol_directory(target, name="old.txt", text="old"):
+    # A directory robotol wrote (it holds the marker), the only kind --force replaces.
+    with atomic_directory(target) as staging:
+        (staging / name).write_text(text)
+
+
 def test_force_replaces_only_after_success(tmp_path):
     target = tmp_path / "out"
-    target.mkdir()
-    (target / "old.txt").write_text("old")
+    _robotol_directory(target)
     with pytest.raises(RuntimeError), atomic_directory(target, force=True) as staging:
         (staging / "new.txt").write_text("new")
         raise RuntimeError("boom")
     assert (target / "old.txt").read_text() == "old"
     with atomic_directory(target, force=True) as staging:
         (staging / "new.txt").write_text("new")
-    assert sorted(p.name for p in target.iterdir()) == ["new.txt"]
+    assert sorted(p.name for p in target.iterdir()) == [MARKER_NAME, "new.txt"]
     assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
 
 
@@ -76,8 +81,7 @@ def test_a_failed_replace_keeps_the_old_directory(tmp_path, monkeypatch):
     import os
 
     target = tmp_path / "out"
-    target.mkdir()
-    (target / "old.txt").write_text("old")
+    _robotol_directory(target)
     real_replace = os.replace
 
     def failing_replace(source, destination):

@@ -7,7 +7,7 @@ import pytest
 
 SOURCE = Path(__file__).resolve().parents[1] / "src" / "robotol"
 STAGES = ["kinematics", "design", "evaluate", "analysis", "optimize", "study", "paper", "report", "cli"]
-BASE_MODULES = {"errors", "_version", "atomic", "files"}
+BASE_MODULES = {"errors", "_version", "atomic", "files", "toml_text"}
 
 
 def _imported_robotol_modules(path: Path) -> set[str]:

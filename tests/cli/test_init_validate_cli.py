@@ -108,6 +108,12 @@ def test_init_refuses_to_overwrite_without_force(tmp_path, capsys):
     assert main(["init", "--out", str(study)]) == 2
     assert "already exists (use --force" in capsys.readouterr().err
     assert study.read_text(encoding="utf-8") == "keep me"
+    # --force overwrites only a file init wrote: the user's own file is kept.
+    assert main(["init", "--robot", "rhino", "--out", str(study), "--force"]) == 2
+    assert "--force overwrites only a file robotol wrote" in capsys.readouterr().err
+    assert study.read_text(encoding="utf-8") == "keep me"
+    study.unlink()
+    assert main(["init", "--out", str(study)]) == 0
     assert main(["init", "--robot", "rhino", "--out", str(study), "--force"]) == 0
     assert 'builtin = "rhino"' in study.read_text(encoding="utf-8")
 

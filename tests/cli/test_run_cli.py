@@ -5,6 +5,7 @@ import json
 
 import pytest
 
+from robotol.atomic import MARKER_NAME
 from robotol.cli import main
 
 STUDY = """\
@@ -95,8 +96,15 @@ def test_non_empty_directory_refused_then_forced(study, tmp_path, capsys):
     assert main(["run", str(study), "--out", str(out)]) == 2
     assert "not empty (use --force" in capsys.readouterr().err
     assert (out / "keep.txt").read_text(encoding="utf-8") == "mine"
+    # --force used to replace any directory; it replaces only one robotol wrote.
+    assert main(["run", str(study), "--out", str(out), "--force"]) == 2
+    assert "--force replaces only a directory robotol wrote" in capsys.readouterr().err
+    assert (out / "keep.txt").read_text(encoding="utf-8") == "mine"
+    (out / "keep.txt").unlink()
+    assert main(["run", str(study), "--out", str(out)]) == 0
+    (out / "stale.csv").write_text("from an older run", encoding="utf-8")
     assert main(["run", str(study), "--out", str(out), "--force"]) == 0
-    assert not (out / "keep.txt").exists() and (out / "report.html").is_file()
+    assert not (out / "stale.csv").exists() and (out / "report.html").is_file()
 
 
 def test_failed_run_leaves_no_directory_and_keeps_old_content(study, tmp_path, capsys):
@@ -113,8 +121,10 @@ def test_failed_run_leaves_no_directory_and_keeps_old_content(study, tmp_path, c
     assert not out.exists()
     out.mkdir()
     (out / "old.txt").write_text("old", encoding="utf-8")
+    (out / MARKER_NAME).write_text("robotol wrote this directory", encoding="utf-8")
     assert main(["run", str(bad), "--out", str(out), "--force"]) == 2
-    assert [path.name for path in out.iterdir()] == ["old.txt"]
+    assert "not finite" in capsys.readouterr().err
+    assert sorted(path.name for path in out.iterdir()) == [MARKER_NAME, "old.txt"]
     assert sorted(path.name for path in tmp_path.iterdir()) == ["bad.toml", "report", "study.toml"]
 
 
@@ -210,7 +220,12 @@ def _bad_out(tmp_path, case):
         ),
         "out is a file": (tmp_path / "file.txt", "exists and is not a directory"),
         "non-empty": (full, "directory exists and is not empty (use --force to replace it)"),
-        "name too long": (tmp_path / ("a" * 250), "cannot write in {parent}: File name too long"),
+        # A 250-byte name used to be refused (the staging name added to it was too long); 256 bytes is too long.
+        "name too long": (
+            tmp_path / ("a" * 256),
+            f"the name '{'a' * 20}...{'a' * 10}' is 256 bytes long; the file system allows at most 255 bytes per "
+            "name; choose a shorter --out",
+        ),
     }
     out, message = cases[case]
     return out, message.format(parent=out.parent)

@@ -3,19 +3,17 @@
 Runs the paper's two study files (shipped in :mod:`robotol.paper`) through the ordinary study pipeline, compares
 robotol's numbers with the printed ones and writes ``report.md``, a self-contained ``report.html``,
 ``results.json`` and ``figures/`` into ``--out`` (default ``paper-report``), atomically: the directory appears
-complete or not at all, and an existing non-empty one is refused unless ``--force``.
+complete or not at all, and an existing non-empty one is refused unless ``--force`` and robotol wrote it.
 """
 
 from __future__ import annotations
 
 import argparse
 import sys
-from pathlib import Path
 
-from robotol.atomic import atomic_directory
+from robotol.atomic import atomic_directory, check_output_directory
 from robotol.cli._output import add_format_option, print_json
-from robotol.cli.run import check_output_directory
-from robotol.paper.reproduce import DEFAULT_SEED, reproduce_paper
+from robotol.paper.reproduce import DEFAULT_SEED, STUDY_FILES, reproduce_paper, study_path
 from robotol.report.paper_json import paper_results
 from robotol.report.paper_report import paper_summary_text, write_paper_files
 
@@ -40,7 +38,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument(
         "--force",
         action="store_true",
-        help="replace DIR if it exists and is not empty (never the current directory or a parent of it)",
+        help="replace a non-empty DIR that robotol wrote (never the current directory or a parent of it; see "
+        "docs/output-safety.md)",
     )
     add_format_option(parser)
     parser.set_defaults(handler=run)
@@ -48,11 +47,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def run(arguments: argparse.Namespace) -> int:
     """Run the reproduction and write the report; print a summary (text) or results.json (json)."""
-    # Refused before any computation: a file, a non-empty DIR without --force, the current directory or a parent,
-    # a parent directory that is missing or cannot be written, a name that is not UTF-8.
-    check_output_directory(Path(arguments.out), force=arguments.force)
-    with atomic_directory(arguments.out, force=arguments.force) as staging:
-        comparison = reproduce_paper(seed=arguments.seed)
+    # Every refusal of --out comes before any computation (docs/output-safety.md); the shipped study files are the
+    # inputs it must not hold.
+    inputs = [("the paper's study file", study_path(study)) for study in STUDY_FILES]
+    check_output_directory(arguments.out, force=arguments.force, inputs=inputs)
+    comparison = reproduce_paper(seed=arguments.seed)
+    # Only the writing happens with the staging directory in place (and the signal handlers installed).
+    with atomic_directory(arguments.out, force=arguments.force, inputs=inputs) as staging:
         written = write_paper_files(comparison, staging)
     if arguments.format == "json":
         print_json(paper_results(comparison))

@@ -3,15 +3,12 @@
 from __future__ import annotations
 
 import argparse
-import os
-import tempfile
-from collections.abc import Sequence
 from pathlib import Path
 
+from robotol.atomic import InputFile, check_output_directory
 from robotol.cli._output import add_format_option, print_json
-from robotol.errors import OutputError
 from robotol.report import findings, progress_for, write_study_report
-from robotol.study import result_to_json_data, run_study
+from robotol.study import StudyFile, read_study, result_to_json_data, run_study
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -27,82 +24,41 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "--out",
         required=True,
         metavar="DIR",
-        help="output directory (must not exist or be empty; never the current directory, the study file's "
-        "directory or a parent of either)",
+        help="output directory (must not exist or be empty; never a symbolic link, the current directory, the "
+        "directory of the study or robot file, or a parent of any of them)",
     )
-    parser.add_argument("--force", action="store_true", help="replace a non-empty DIR (only once the run succeeds)")
+    parser.add_argument(
+        "--force",
+        action="store_true",
+        help="replace a non-empty DIR that robotol wrote (only once the run succeeds; see docs/output-safety.md)",
+    )
     add_format_option(parser)
     parser.set_defaults(handler=run_command)
 
 
-def check_output_directory(out: Path, *, force: bool, keep: Sequence[Path] = ()) -> None:
-    """Refuse an output directory that cannot or must not be written, before any work; raises :class:`OutputError`.
-
-    Refused: a name that is not UTF-8; an existing file; a non-empty directory without ``force``; a parent that
-    is missing, is not a directory or cannot be written (a temporary directory is created in it and removed, as
-    the atomic write will do); and, even with ``force``, the current directory or one of its parents, or a
-    directory holding any of ``keep`` (the study file: ``--out`` must not be its directory or any parent of it),
-    since replacing it would delete the user's files.
-    """
-    try:
-        str(out).encode("utf-8")
-    except UnicodeEncodeError:
-        # Bytes that are not UTF-8 arrive as surrogates; the report's messages and links could not print them.
-        raise OutputError(
-            f"--out {os.fsencode(out)!r}: the directory name is not valid UTF-8; choose a UTF-8 name"
-        ) from None
-    if out.exists() and not out.is_dir():
-        raise OutputError(f"{out}: exists and is not a directory")
-    if out.is_dir() and any(out.iterdir()) and not force:
-        raise OutputError(f"{out}: directory exists and is not empty (use --force to replace it)")
-    target = _absolute(out)
-    working = _absolute(Path.cwd())
-    if target == working or target in working.parents:
-        raise OutputError(f"{out}: is the current directory or one of its parents; choose a new output directory")
-    for path in keep:
-        # Both the path as given and its target when it is a symbolic link: replacing either directory loses it.
-        for location in {Path(os.path.abspath(path)), _absolute(path)}:
-            if target in location.parents:
-                raise OutputError(
-                    f"{out}: holds the study file {path}; --out must be a new directory, not the study file's "
-                    "directory or one of its parents"
-                )
-    _check_parent(out)
-
-
-def _check_parent(out: Path) -> None:
-    """Refuse ``out`` when its parent is missing, not a directory, or not writable (probed as the write will be)."""
-    parent = out.parent if str(out.parent) else Path(".")
-    if not parent.is_dir():
-        what = " (it is a file)" if parent.exists() else ""
-        raise OutputError(
-            f"{out}: the parent directory {parent} does not exist{what}; create it or choose another --out"
-        )
-    try:
-        # The same kind of name the atomic write stages into: also catches a name too long for the file system.
-        probe = tempfile.mkdtemp(prefix=f".{out.name}.", suffix=".tmp", dir=parent)
-    except OSError as error:
-        raise OutputError(f"{out}: cannot write in {parent}: {error.strerror or error}") from None
-    os.rmdir(probe)
-
-
-def _absolute(path: Path) -> Path:
-    """``path`` made absolute with symbolic links resolved (it need not exist)."""
-    try:
-        return path.resolve()
-    except (OSError, RuntimeError):
-        # A symbolic-link loop: the normalised path still compares correctly with real directories.
-        return Path(os.path.abspath(path))
+def study_inputs(study: StudyFile) -> list[InputFile]:
+    """The files a run of ``study`` reads, which its ``--out`` must not hold: the study file and its robot file."""
+    inputs: list[InputFile] = []
+    if study.path is not None:
+        inputs.append(("the study file", study.path))
+    robot_file = study.config.robot.file
+    if robot_file is not None:
+        # Relative to the study file's directory, as the study resolves it.
+        inputs.append(("the robot file", study.base_directory / robot_file))
+    return inputs
 
 
 def run_command(arguments: argparse.Namespace) -> int:
     """Run the study; print a short summary (text) or the results JSON; return the exit code."""
     out = Path(arguments.out)
-    # Refuse an output directory that cannot or must not be replaced before the (possibly long) run, not after it.
-    check_output_directory(out, force=arguments.force, keep=[Path(arguments.study)])
+    # The study is read first: its inputs are what --out must not hold. An output directory that cannot or must
+    # not be written is refused before the (possibly long) run, not after it.
+    study = read_study(arguments.study)
+    inputs = study_inputs(study)
+    check_output_directory(out, force=arguments.force, inputs=inputs)
     progress = progress_for()
     try:
-        result = run_study(arguments.study, progress=progress)
+        result = run_study(study, progress=progress)
     finally:
         if progress is not None:
             progress.close()

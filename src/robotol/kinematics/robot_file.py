@@ -20,6 +20,7 @@ from robotol.errors import KinematicsError, RobotFileError, UnknownNameError
 from robotol.files import read_bounded
 from robotol.kinematics.metrics import rotation_from_rpy
 from robotol.kinematics.robot import CONVENTIONS, JOINT_TYPES, Robot
+from robotol.toml_text import parse_toml
 
 LENGTH_UNITS = ("m", "cm", "mm", "in", "ft")
 TOP_LEVEL_KEYS = ("name", "description", "source", "convention", "length_unit", "base", "tool", "links")
@@ -176,7 +177,7 @@ def builtin_robot_names() -> tuple[str, ...]:
 
 def _parse_toml(text: str, origin: str) -> dict[str, Any]:
     try:
-        return tomllib.loads(text)
+        return parse_toml(text)
     except tomllib.TOMLDecodeError as error:
         raise RobotFileError(f"{origin}: invalid TOML: {error}") from error
 

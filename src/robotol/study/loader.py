@@ -25,6 +25,7 @@ from robotol.study.checks import check_config
 from robotol.study.locate import line_of
 from robotol.study.problems import StudyProblem, format_value, located_error
 from robotol.study.schema import StudyConfig
+from robotol.toml_text import parse_toml
 
 MAX_FILE_BYTES = 16 * 2**20
 _TOML_LINE = re.compile(r"\(at line (\d+), column (\d+)\)")
@@ -135,7 +136,7 @@ def study_from_text(text: str, *, origin: str, base_directory: str | os.PathLike
     if text.startswith("\ufeff"):
         text = text[1:]
     try:
-        mapping = tomllib.loads(text)
+        mapping = parse_toml(text)
     except tomllib.TOMLDecodeError as error:
         message = str(error)
         match = _TOML_LINE.search(message)
