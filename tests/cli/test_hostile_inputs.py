@@ -397,6 +397,43 @@ def test_validate_noperm_file_as_root_is_still_read(work, capsys):
         path.chmod(0o644)
 
 
+def _with_nesting(text: str, kind: str, depth: int, *, table: str = "") -> str:
+    """``text`` with ``depth`` levels of ``kind`` added at its top level, or inside ``[table]`` when given."""
+    if kind == "table header":
+        return text + "\n[" + ".".join([*([table] if table else []), *["deep"] * depth]) + "]\n"
+    line = {
+        "arrays": "deep = " + "[" * depth + "]" * depth,
+        "inline tables": "deep = " + "{ a = " * depth + "1" + " }" * depth,
+        "dotted keys": "deep" + ".a" * depth + " = 1",
+    }[kind]
+    if table:
+        return text.replace(f"[{table}]\n", f"[{table}]\n{line}\n", 1)
+    return line + "\n" + text
+
+
+@pytest.mark.parametrize("depth", [500, 5000])
+@pytest.mark.parametrize("kind", ["arrays", "inline tables", "dotted keys", "table header"])
+@pytest.mark.parametrize("where", ["study", "study's robot table", "robot file of a study", "robot file"])
+def test_deeply_nested_toml_is_one_line(work, capsys, where, kind, depth):
+    # tomllib (arrays, inline tables) or the schema's walk of the parsed tables used to end in RecursionError.
+    fragment = "nested more than 64 levels deep"
+    robot = ROBOT.format(a="1.0")
+    if where == "robot file":
+        _write(work, "arm.toml", _with_nesting(robot, kind, depth))
+        assert_one_line_error(capsys, ["robots", "show", "arm.toml"], fragment, directory=work)
+        return
+    if where == "robot file of a study":
+        _write(work, "arm.toml", _with_nesting(robot, kind, depth))
+        text = (STUDY + OPTIMIZE).replace('builtin = "planar2"', 'file = "arm.toml"')
+    elif where == "study's robot table":
+        text = _with_nesting(STUDY + OPTIMIZE, kind, depth, table="robot")
+    else:
+        text = _with_nesting(STUDY + OPTIMIZE, kind, depth)
+    _write(work, "case.toml", text)
+    for command in ("validate", "optimize"):
+        assert_one_line_error(capsys, [command, "case.toml"], fragment, directory=work)
+
+
 OPTIMIZE_EDITS = {
     # 10 ** (4000 / 10) used to raise OverflowError out of TargetSection.max_mean_square.
     "target -4000 dB": (("min_sn_db = 22.0", "min_sn_db = -4000.0"), "optimize.target.min_sn_db: got -4000.0"),
@@ -441,6 +478,10 @@ def test_optimize_without_section(work, capsys):
         (["run", "study.toml", "--out", "precious.txt"], "exists and is not a directory"),
         (["run", "study.toml", "--out", "precious.txt", "--force"], "exists and is not a directory"),
         (["run", "study.toml", "--out", "full"], "directory exists and is not empty (use --force"),
+        # --force used to replace any directory: only one robotol wrote (its marker file) is replaced.
+        (["run", "study.toml", "--out", "full", "--force"], "replaces only a directory robotol wrote"),
+        (["paper", "--out", "full", "--force"], "replaces only a directory robotol wrote"),
+        (["init", "--out", "precious.txt", "--force"], "overwrites only a file robotol wrote"),
         (["run", "study.toml", "--out", "."], "directory exists and is not empty"),
         (["run", "study.toml", "--out", ""], "directory exists and is not empty"),
         (["run", "study.toml", "--out", "no/such/dir"], "the parent directory no/such does not exist"),
