@@ -47,3 +47,9 @@ from robotol.design.resolution import duplicate_runs as duplicate_runs
 from robotol.design.resolution import place_factors as place_factors
 
 # --- placement on a given array, alias structure (resolution): end ---
+
+# isort: split
+from robotol.design.iso_cube import CubePoses as CubePoses
+from robotol.design.iso_cube import TestCube as TestCube
+from robotol.design.iso_cube import largest_reachable_cube as largest_reachable_cube
+from robotol.design.iso_cube import solve_cube_poses as solve_cube_poses

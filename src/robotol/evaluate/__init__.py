@@ -18,12 +18,23 @@ DISTRIBUTIONS, second_moment
     Deviation distributions and their second moments.
 as_published_sn, table4_as_published
     The paper's incorrect Table 4 recomputed (explains the printed values; not an S/N).
+JointNoise, joint_noise, iso9283_units, iso9283_population, population_statistics, Iso9283Units, Iso9283Statistics
+    ISO 9283 pose accuracy (AP) and repeatability (RP) of simulated robots with per-cycle joint noise.
 
 See docs/experiment.md for the whole API.
 """
 
 from robotol.evaluate.analytic import analytic_estimate
 from robotol.evaluate.distributions import DISTRIBUTIONS, second_moment
+from robotol.evaluate.iso9283 import (
+    Iso9283Statistics,
+    Iso9283Units,
+    JointNoise,
+    iso9283_population,
+    iso9283_units,
+    joint_noise,
+    population_statistics,
+)
 from robotol.evaluate.montecarlo import montecarlo_estimate
 from robotol.evaluate.paper_table4 import as_published_sn, table4_as_published
 from robotol.evaluate.poses import NominalPoses, cartesian_poses, joint_poses
@@ -37,14 +48,21 @@ __all__ = [
     "RESPONSE_KINDS",
     "AnalyticEstimate",
     "Estimate",
+    "Iso9283Statistics",
+    "Iso9283Units",
+    "JointNoise",
     "MonteCarloEstimate",
     "NominalPoses",
     "TaguchiEstimate",
     "analytic_estimate",
     "as_published_sn",
     "cartesian_poses",
+    "iso9283_population",
+    "iso9283_units",
+    "joint_noise",
     "joint_poses",
     "montecarlo_estimate",
+    "population_statistics",
     "response_errors",
     "second_moment",
     "table4_as_published",
