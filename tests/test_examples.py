@@ -10,6 +10,7 @@ import pytest
 from robotol.evaluate import second_moment
 from robotol.report import findings
 from robotol.study import StudyConfig, run_study, study_from_config
+from robotol.study.iso9283 import run_iso9283
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 SAMPLES_CAP = 300
@@ -77,3 +78,23 @@ def test_planar3_findings_explain_the_distribution_offset():
         assert remainder < 0.01  # nearly linear here: after the offset, first order and the outer array agree
         line = next(line for line in lines if line.startswith(f"{response.capitalize()}: analytic"))
         assert f"the remainder, at most {remainder:.3f} dB, is nonlinearity." in line
+
+
+def _iso9283_studies():
+    return [path for path in _studies() if "iso9283" in tomllib.loads(path.read_text(encoding="utf-8"))]
+
+
+def test_iso9283_examples_cover_the_puma_and_the_ur5():
+    robots = {tomllib.loads(path.read_text(encoding="utf-8"))["robot"]["builtin"] for path in _iso9283_studies()}
+    assert {"puma560", "ur5"} <= robots
+
+
+@pytest.mark.parametrize("path", _iso9283_studies(), ids=lambda path: path.name)
+def test_iso9283_example_runs(path):
+    mapping = tomllib.loads(path.read_text(encoding="utf-8"))
+    mapping["iso9283"]["robots"] = min(mapping["iso9283"].get("robots", 1000), 128)
+    config = StudyConfig.from_mapping(mapping)
+    result = run_iso9283(study_from_config(config, base_directory=path.resolve().parent))
+    assert result.pose_names == ("P1", "P2", "P3", "P4", "P5")
+    assert np.all(result.units.ap > 0) and np.all(result.units.rp > 0)
+    assert result.statistics.ap_within_all is not None and result.statistics.rp_within_all is not None

@@ -11,7 +11,9 @@ from pathlib import Path
 from robotol.cli._output import add_format_option, print_json
 from robotol.errors import OutputError
 from robotol.report import findings, progress_for, write_study_report
+from robotol.report.iso9283_report import iso9283_files, iso9283_json_data, iso9283_sentence, write_files
 from robotol.study import result_to_json_data, run_study
+from robotol.study.iso9283 import run_iso9283
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -106,14 +108,24 @@ def run_command(arguments: argparse.Namespace) -> int:
     finally:
         if progress is not None:
             progress.close()
+    # The [iso9283] prediction is computed and rendered before anything is written, so that its failure leaves no DIR.
+    iso9283 = None if result.config.iso9283 is None else run_iso9283(arguments.study)
+    iso9283_report = None if iso9283 is None else iso9283_files(iso9283)
     write_study_report(result, out, force=arguments.force)
+    if iso9283_report is not None:
+        write_files(iso9283_report, out / "iso9283")
     if arguments.format == "json":
-        print_json(result_to_json_data(result))
+        data = result_to_json_data(result)
+        if iso9283 is not None:
+            data["iso9283"] = iso9283_json_data(iso9283)
+        print_json(data)
         return 0
     counts = ", ".join(f"{name} {count}" for name, count in result.evaluation_counts().items())
     shape = f"{result.design.cases} cases x {len(result.poses.names)} poses"
     print(f"{result.config.study.name}: {shape}; evaluations: {counts}")
     for line in findings(result):
         print(f"  {line}")
+    if iso9283 is not None:
+        print(f"  ISO 9283: {iso9283_sentence(iso9283)} (report: {out / 'iso9283' / 'iso9283.html'})")
     print(f"report: {out / 'report.html'} (also report.md, results.json, CSV tables, figures/)")
     return 0

@@ -31,6 +31,7 @@ from robotol.kinematics import Robot, load_robot, robot_from_mapping
 from robotol.kinematics.inverse import inverse_kinematics, length_scale
 from robotol.kinematics.metrics import rotation_from_rpy
 from robotol.study.checks import AUTO, FULL_FACTORIAL, RESPONSES_OF_MEASURE, factor_names, parameter_kind
+from robotol.study.iso9283_section import check_iso9283
 from robotol.study.loader import StudyFile
 from robotol.study.problems import format_value
 from robotol.study.schema import AnalysisSection
@@ -148,6 +149,7 @@ def resolve_study(study: StudyFile) -> ResolvedStudy:
     reference = _reference_case(study, inner, ("analysis", "reference_case"), config.analysis.reference_case)
     interactions = _anova_interactions(config, config.analysis)
     _check_optimize(study, factors)
+    check_iso9283(study, robot, factors)
     return ResolvedStudy(
         study=study,
         robot=robot,

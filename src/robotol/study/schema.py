@@ -21,6 +21,7 @@ from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
+from robotol.study.iso9283_section import Iso9283Section
 from robotol.study.optimize_section import OptimizeSection
 
 SCHEMA_VERSION = 1
@@ -301,6 +302,7 @@ class StudyConfig(_Section):
     estimators: EstimatorsSection = Field(default_factory=_default_estimators)
     analysis: AnalysisSection = AnalysisSection()
     optimize: OptimizeSection | None = None
+    iso9283: Iso9283Section | None = None
 
     @field_validator("schema_version")
     @classmethod

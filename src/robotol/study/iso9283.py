@@ -1,0 +1,194 @@
+"""Running a study's ``[iso9283]`` section: the test cube, its poses, the unit population and its statistics.
+
+The per-unit deviations come from the study's factors at one tolerance level each (``levels``, default the
+loosest), drawn as the Monte Carlo estimator draws them; the per-cycle joint noise from ``[[iso9283.noise]]``.
+
+Public names: ``Iso9283Plan`` (frozen), ``Iso9283StudyResult`` (frozen), ``iso9283_plan(resolved) -> Iso9283Plan``,
+``run_iso9283(path_or_config, *, progress=None) -> Iso9283StudyResult``.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from robotol._version import __version__
+from robotol.design.iso_cube import CubePoses, TestCube, largest_reachable_cube, solve_cube_poses
+from robotol.errors import RobotolError, StudyFileError
+from robotol.evaluate.iso9283 import (
+    Iso9283Statistics,
+    Iso9283Units,
+    JointNoise,
+    iso9283_population,
+    population_statistics,
+)
+from robotol.evaluate.poses import joint_poses
+from robotol.kinematics import Robot
+from robotol.study.iso9283_section import (
+    Iso9283Section,
+    iso9283_levels,
+    iso9283_noise,
+    iso9283_section,
+    limit_in_robot_unit,
+)
+from robotol.study.loader import StudyFile
+from robotol.study.pipeline import load_study
+from robotol.study.resolve import ResolvedStudy, rpy_rotation
+from robotol.study.schema import StudyConfig
+
+
+@dataclass(frozen=True, eq=False)
+class Iso9283Plan:
+    """An ``[iso9283]`` section resolved: cube, poses, deviations, noise and limits (robot's length unit)."""
+
+    resolved: ResolvedStudy
+    section: Iso9283Section
+    cube: CubePoses
+    cube_from_box: bool
+    levels: tuple[int, ...]
+    tolerances: np.ndarray
+    distribution: str
+    k: float
+    noise: JointNoise | None
+    ap_limit: float | None
+    rp_limit: float | None
+    display_unit: str
+
+
+def _distribution(config: StudyConfig, section: Iso9283Section) -> tuple[str, float]:
+    montecarlo = config.estimators.montecarlo
+    distribution = section.distribution or (montecarlo.distribution if montecarlo is not None else "normal")
+    k = section.k if section.k is not None else (montecarlo.k if montecarlo is not None else 1.0)
+    return distribution, k
+
+
+def _cube(study: StudyFile, robot: Robot, section: Iso9283Section) -> tuple[CubePoses, bool]:
+    cube_section = section.cube
+    tool = None if cube_section.tool_rpy_deg is None else rpy_rotation(cube_section.tool_rpy_deg)
+    try:
+        if cube_section.box_low is not None:
+            cube = largest_reachable_cube(robot, cube_section.box_low, cube_section.box_high, tool)
+        else:
+            orientation = np.eye(3) if cube_section.rpy_deg is None else rpy_rotation(cube_section.rpy_deg)
+            cube = TestCube(cube_section.centre, cube_section.edge, orientation)
+    except StudyFileError:
+        raise
+    except RobotolError as error:
+        raise study.error(("iso9283", "cube"), str(error)) from None
+    poses = solve_cube_poses(robot, cube, tool)
+    if not poses.reachable:
+        raise study.error(("iso9283", "cube"), f"none of the five poses is reachable; {poses.unreachable[0]}")
+    return poses, cube_section.box_low is not None
+
+
+def iso9283_plan(resolved: ResolvedStudy) -> Iso9283Plan:
+    """Resolve ``[iso9283]`` of a resolved study: the cube and its poses by inverse kinematics, and the rest."""
+    study, robot = resolved.study, resolved.robot
+    section = iso9283_section(study)
+    noise = iso9283_noise(study, robot, section)
+    levels = iso9283_levels(study, section, resolved.factors)
+    tolerances = np.array(
+        [factor.tolerances[level - 1] for factor, level in zip(resolved.factors, levels, strict=True)], dtype=float
+    )
+    cube, from_box = _cube(study, robot, section)
+    distribution, k = _distribution(study.config, section)
+    limits = section.limits
+    unit = limits.unit if limits is not None and limits.unit is not None else robot.length_unit
+    ap_limit = None if limits is None else limit_in_robot_unit(limits.ap, limits.unit, robot.length_unit)
+    rp_limit = None if limits is None else limit_in_robot_unit(limits.rp, limits.unit, robot.length_unit)
+    return Iso9283Plan(
+        resolved=resolved,
+        section=section,
+        cube=cube,
+        cube_from_box=from_box,
+        levels=levels,
+        tolerances=tolerances,
+        distribution=distribution,
+        k=k,
+        noise=noise,
+        ap_limit=ap_limit,
+        rp_limit=rp_limit,
+        display_unit=unit,
+    )
+
+
+@dataclass(frozen=True, eq=False)
+class Iso9283StudyResult:
+    """The ISO 9283 prediction of a study.
+
+    Attributes
+    ----------
+    plan : Iso9283Plan
+        What was simulated (robot, cube, poses, tolerances, noise, limits).
+    pose_names : tuple of str
+        The poses evaluated (the reachable ones of P1..P5).
+    units : Iso9283Units
+        AP, RP and the orientation figures of every unit at every evaluated pose (robot's length unit, radians).
+    statistics : Iso9283Statistics
+        Their population statistics and the fractions within the limits.
+    robotol_version : str
+    """
+
+    plan: Iso9283Plan
+    pose_names: tuple[str, ...]
+    units: Iso9283Units
+    statistics: Iso9283Statistics
+    robotol_version: str
+
+    @property
+    def robot(self) -> Robot:
+        """The study's robot."""
+        return self.plan.resolved.robot
+
+    @property
+    def config(self) -> StudyConfig:
+        """The study's validated configuration."""
+        return self.plan.resolved.study.config
+
+
+def run_iso9283(
+    path_or_config: str | os.PathLike[str] | StudyConfig | StudyFile | ResolvedStudy,
+    *,
+    progress: Callable[[int, int], None] | None = None,
+) -> Iso9283StudyResult:
+    """Run the ``[iso9283]`` section of a study.
+
+    Parameters
+    ----------
+    path_or_config : path, StudyConfig, StudyFile or ResolvedStudy
+    progress : callable, optional
+        ``progress(done, total)`` in simulated units.
+
+    Raises
+    ------
+    StudyFileError
+        A study without ``[iso9283]``, a problem of the section, or a cube none of whose poses is reachable.
+    """
+    resolved = path_or_config if isinstance(path_or_config, ResolvedStudy) else load_study(path_or_config)
+    plan = iso9283_plan(resolved)
+    robot, section, cube = resolved.robot, plan.section, plan.cube
+    reached = cube.reachable
+    names = tuple(cube.names[index] for index in reached)
+    poses = joint_poses(robot, np.stack([cube.joints[index] for index in reached]), names=names)
+    units = iso9283_population(
+        robot,
+        poses,
+        [factor.parameter for factor in resolved.factors],
+        plan.tolerances,
+        distribution=plan.distribution,
+        k=plan.k,
+        robots=section.robots,
+        noise=plan.noise,
+        cycles=section.cycles,
+        seed=section.seed,
+        progress=progress,
+    )
+    statistics = population_statistics(
+        units, ap_limit=plan.ap_limit, rp_limit=plan.rp_limit, quantiles=section.quantiles
+    )
+    return Iso9283StudyResult(
+        plan=plan, pose_names=names, units=units, statistics=statistics, robotol_version=__version__
+    )
