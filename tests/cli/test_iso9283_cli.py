@@ -105,3 +105,18 @@ def test_run_writes_the_iso9283_report_beside_the_study_report(capsys, tmp_path)
     assert (out_directory / "report.html").is_file() and (out_directory / "iso9283" / "iso9283.html").is_file()
     code, out, _ = _run(capsys, "run", str(_variant(tmp_path)), "--out", str(tmp_path / "again"), "--format", "json")
     assert code == 0 and json.loads(out)["iso9283"]["robots"] == 100
+
+
+def test_readme_shows_the_real_output(capsys):
+    readme = (EXAMPLE.parents[1] / "README.md").read_text(encoding="utf-8")
+    for name, whole in (("puma560_iso9283.toml", True), ("ur5_iso9283.toml", False)):
+        command = f"$ robotol iso9283 examples/{name}"
+        start = readme.index(command)
+        block = readme[start : readme.index("```", start)].splitlines()[1:]
+        code, out, _ = _run(capsys, "iso9283", str(EXAMPLE.parent / name))
+        assert code == 0
+        lines = out.splitlines()
+        if whole:
+            assert block[:-1] == lines and block[-1].startswith("report: iso-report/iso9283.html")
+        else:
+            assert block[0] == lines[0]
