@@ -14,8 +14,8 @@ from robotol.evaluate import (
     joint_poses,
     population_statistics,
 )
-from robotol.evaluate.iso9283 import BLOCK_ROBOTS
-from robotol.kinematics import Robot, forward_kinematics, load_robot
+from robotol.evaluate.iso9283 import BLOCK_ROBOTS, robots_per_evaluation
+from robotol.kinematics import Robot, forward_kinematics, load_robot, rpy_angles
 
 HALF_PI = math.pi / 2
 
@@ -58,7 +58,7 @@ def _independent_rp(rng, sigma: float, cycles: int, replicates: int) -> np.ndarr
 
 def test_rp_of_linear_robot_matches_the_closed_form(cartesian):
     robot, poses = cartesian
-    sigma, cycles, robots = 1e-3, 2000, 256
+    sigma, cycles, robots = 1e-3, 1000, 512
     noise = joint_noise(robot, {1: ("normal", sigma), 2: ("normal", sigma), 3: ("normal", sigma)})
     units = iso9283_units(robot, poses, np.zeros((robots, 3, 4)), noise=noise, cycles=cycles, seed=3)
     # A point minus the barycentre of n is normal with variance (1 - 1/n) sigma^2 per axis.
@@ -66,8 +66,8 @@ def test_rp_of_linear_robot_matches_the_closed_form(cartesian):
     for pose in range(poses.count):
         values = units.rp[:, pose]
         half_width = 4.0 * values.std(ddof=1) / math.sqrt(robots)
-        # The sample standard deviation underestimates by a relative O(1/n): about 1e-4 here, well inside.
-        assert abs(values.mean() - expected) < half_width + 2e-4 * expected
+        # The sample standard deviation underestimates by a relative O(1/n): about 2e-4 of RP here.
+        assert abs(values.mean() - expected) < half_width + 5e-4 * expected
         assert half_width < 0.01 * expected  # the check has teeth: a 1 % error in RP would fail it
 
 
@@ -113,6 +113,18 @@ def test_ap_of_a_base_offset_on_the_puma_is_that_offset_at_every_pose():
     np.testing.assert_allclose(noise_free.orientation_accuracy, 0.0, atol=1e-15)
 
 
+def test_orientation_accuracy_of_a_base_joint_offset_is_that_angle_about_z():
+    robot = load_robot("puma560")
+    poses = joint_poses(robot, [[10, 30, -170, 20, 30, 40], [30, -30, -210, 20, 60, 10]], degrees=True)
+    # Away from b = +-90 deg, where a and c are not defined apart (the first pose of the other tests is there).
+    assert np.all(np.abs(np.degrees(rpy_angles(poses.rotation)[:, 1])) < 80)
+    deviations = np.zeros((1, 6, 4))
+    deviations[0, 0, 0] = 1e-3  # theta1 turns the whole arm about the base z axis: only the angle c moves
+    units = iso9283_units(robot, poses, deviations, cycles=2)
+    np.testing.assert_allclose(units.orientation_accuracy[0], [[0.0, 0.0, 1e-3]] * 2, atol=1e-12)
+    np.testing.assert_allclose(units.orientation_repeatability, 0.0, atol=1e-15)
+
+
 def test_nominal_robot_has_zero_ap_and_rp_from_noise_alone():
     robot = load_robot("ur5")
     poses = joint_poses(robot, [[0, -90, 90, -90, -90, 0], [45, -60, 100, -130, -90, 20]], degrees=True)
@@ -143,6 +155,19 @@ def test_seeded_results_are_bit_identical_whatever_the_memory_budget():
     other = iso9283_population(*arguments, robots=3 * BLOCK_ROBOTS + 5, noise=noise, seed=10)
     assert not np.array_equal(large.ap, other.ap)
     assert large.evaluations == (3 * BLOCK_ROBOTS + 5) * 30 * 2
+
+
+def test_a_block_split_unit_by_unit_gives_the_same_bits():
+    robot = load_robot("puma560")
+    poses = joint_poses(robot, [[0, 45, -180, 0, 45, 0], [30, -30, -210, 20, 60, 10]], degrees=True)
+    noise = joint_noise(robot, {joint: ("uniform", 2e-5) for joint in range(1, 7)})
+    arguments = (robot, poses, ["theta2", "a2"], np.array([1e-4, 1e-4]))
+    # 400 cycles x 2 poses: about 2 MB per unit, so a 1 MiB budget evaluates one unit at a time.
+    assert robots_per_evaluation(400, 2, 6, 2**20) == 1
+    whole = iso9283_population(*arguments, robots=70, noise=noise, cycles=400, seed=4)
+    split = iso9283_population(*arguments, robots=70, noise=noise, cycles=400, seed=4, memory_bytes=2**20)
+    np.testing.assert_array_equal(whole.rp, split.rp)
+    np.testing.assert_array_equal(whole.orientation_accuracy, split.orientation_accuracy)
 
 
 def test_noise_kinds_have_their_spread():

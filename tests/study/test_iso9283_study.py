@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from robotol.errors import StudyFileError
+from robotol.report.iso9283_report import iso9283_json_data, iso9283_sentence
 from robotol.study import load_study, study_from_text
 from robotol.study.iso9283 import run_iso9283
 from robotol.study.iso9283_section import limit_in_robot_unit
@@ -43,7 +44,8 @@ def _study(text, tmp_path):
         ("edge = 0.15", "edge = 0.15\nbox_low = [0, 0, 0]\nbox_high = [1, 1, 1]", "either centre and edge"),
         ("cycles = 30", "cycles = 1", "iso9283.cycles"),
         ("cycles = 30", "cycles = 0", "iso9283.cycles"),
-        ("cycles = 30", "cycles = 1000000", "iso9283.cycles"),
+        ("cycles = 30", "cycles = 1001", "iso9283.cycles"),
+        ("robots = 64", "robots = 1000001", "iso9283.robots"),
         ("cycles = 30", "cycles = 30.5", "iso9283.cycles"),
         ("robots = 64", "robots = 0", "iso9283.robots"),
         ("sigma_deg = 0.001", "sigma_deg = 0.001\nstep_deg = 0.001", "exactly one of"),
@@ -123,3 +125,15 @@ def test_limits_convert_to_the_robots_unit():
     assert limit_in_robot_unit(1.0, "in", "mm") == pytest.approx(25.4)
     assert limit_in_robot_unit(0.5, None, "m") == 0.5
     assert limit_in_robot_unit(None, "mm", "m") is None
+
+
+def test_without_limits_the_sentence_gives_the_means(tmp_path):
+    text = _text()
+    text = text[: text.index("[iso9283.limits]")]
+    result = run_iso9283(_study(text, tmp_path))
+    assert result.statistics.ap_within_all is None and result.statistics.both_within_all is None
+    sentence = iso9283_sentence(result)
+    assert sentence.startswith("with these tolerances the mean AP is at most")
+    assert sentence.endswith(" m over the poses (no datasheet limits given)")
+    data = iso9283_json_data(result)
+    assert data["limits"] == {"ap": None, "rp": None} and data["length_unit"] == "m"

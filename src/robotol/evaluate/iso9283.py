@@ -27,7 +27,8 @@ the memory budget, and the first units of a larger population are those of a sma
 
 Public names
 ------------
-``NOISE_KINDS``, ``JointNoise`` (frozen), ``joint_noise(robot, per_joint)``, ``BLOCK_ROBOTS``,
+``NOISE_KINDS``, ``JointNoise`` (frozen), ``joint_noise(robot, per_joint)``, ``BLOCK_ROBOTS``, ``MAX_CYCLES``,
+``MAX_ROBOTS``, ``robots_per_evaluation(cycles, poses, n_joints, memory_bytes)``,
 ``Iso9283Units`` (per unit and pose), ``iso9283_units(robot, poses, unit_deviations, ...)``,
 ``iso9283_population(robot, poses, parameters, tolerances, ...)``, ``Iso9283Statistics``,
 ``population_statistics(units, ap_limit=None, rp_limit=None, quantiles=...)``.
@@ -55,7 +56,11 @@ NOISE_KINDS: tuple[str, ...] = get_args(NoiseKind)
 BLOCK_ROBOTS = 64
 """Units per random-number block; the unit of chunking."""
 DEFAULT_CYCLES = 30
-MAX_CYCLES = 100_000
+MAX_CYCLES = 1000
+"""Most visits per pose: one unit's visits are evaluated at once (the barycentre and S_l need them all), so this
+bounds the working memory of the smallest evaluation (about 11 MB for a six-joint arm at five poses)."""
+MAX_ROBOTS = 1_000_000
+"""Largest population: every unit's figures are kept (about 440 bytes per unit at five poses) for the quantiles."""
 DEFAULT_QUANTILES = (0.5, 0.9, 0.95, 0.99)
 
 
@@ -178,12 +183,12 @@ def _check_seed(seed) -> int:
     return int(seed)
 
 
-def robots_per_chunk(cycles: int, poses: int, n_joints: int, memory_bytes: int) -> int:
-    """Units simulated at once (a multiple of :data:`BLOCK_ROBOTS`) within ``memory_bytes``."""
+def robots_per_evaluation(cycles: int, poses: int, n_joints: int, memory_bytes: int) -> int:
+    """Units evaluated at once (at least one) within ``memory_bytes``."""
     # Each visit: one forward-kinematics evaluation, its noise and joints (2n), its position and angles (6), and
     # the distances and wrapped differences computed from them (about 12).
     per_unit = cycles * poses * (bytes_per_evaluation(n_joints) + 8 * (2 * n_joints + 18))
-    return BLOCK_ROBOTS * max(1, memory_bytes // (per_unit * BLOCK_ROBOTS))
+    return max(1, memory_bytes // per_unit)
 
 
 def _visit_figures(robot, poses: NominalPoses, deviations: np.ndarray, noise: np.ndarray) -> tuple[np.ndarray, ...]:
@@ -229,7 +234,10 @@ def _simulate(
     orientation_accuracy = np.empty((robots, count, 3))
     orientation_repeatability = np.empty((robots, count, 3))
     barycentre = np.empty((robots, count, 3))
-    blocks_per_chunk = robots_per_chunk(cycles, count, n, memory_bytes) // BLOCK_ROBOTS
+    # Draws come in whole blocks (the unit of reproducibility); evaluation may split a block further, unit by unit
+    # if need be, which changes no bits since every unit's figures depend on its own draws alone.
+    per_evaluation = robots_per_evaluation(cycles, count, n, memory_bytes)
+    blocks_per_chunk = max(1, per_evaluation // BLOCK_ROBOTS)
     blocks = math.ceil(robots / BLOCK_ROBOTS)
     for first in range(0, blocks, blocks_per_chunk):
         chunk = range(first, min(first + blocks_per_chunk, blocks))
@@ -237,12 +245,15 @@ def _simulate(
         pairs = list(zip(chunk, sizes, strict=True))
         deviations = np.concatenate([deviations_of_block(block, size) for block, size in pairs])
         joint = np.concatenate([_noise_block(noise, seed, block, size, cycles, count, n) for block, size in pairs])
-        rows = slice(first * BLOCK_ROBOTS, first * BLOCK_ROBOTS + sum(sizes))
-        (ap[rows], orientation_accuracy[rows], rp[rows], orientation_repeatability[rows], barycentre[rows]) = (
-            _visit_figures(robot, poses, deviations, joint)
-        )
+        offset = first * BLOCK_ROBOTS
+        for start in range(0, sum(sizes), per_evaluation):
+            part = slice(start, min(start + per_evaluation, sum(sizes)))
+            rows = slice(offset + part.start, offset + part.stop)
+            (ap[rows], orientation_accuracy[rows], rp[rows], orientation_repeatability[rows], barycentre[rows]) = (
+                _visit_figures(robot, poses, deviations[part], joint[part])
+            )
         if progress is not None:
-            progress(rows.stop, robots)
+            progress(offset + sum(sizes), robots)
     return Iso9283Units(
         pose_names=tuple(poses.names),
         cycles=cycles,
@@ -277,7 +288,7 @@ def iso9283_units(
     noise : JointNoise, optional
         Per-cycle joint noise; ``None`` has none (RP = 0 up to round-off).
     cycles : int
-        Visits per pose (2 .. 100000; ISO 9283 uses 30).
+        Visits per pose (2 .. :data:`MAX_CYCLES`; ISO 9283 uses 30).
     seed : int
         Seed of the per-cycle noise.
     memory_bytes : int
@@ -324,14 +335,14 @@ def iso9283_population(
     distribution, k
         As in :func:`robotol.evaluate.montecarlo_estimate` (normal sigma = t / k, uniform, truncated normal).
     robots : int
-        Population size (1 .. 10**8).
+        Population size (1 .. :data:`MAX_ROBOTS`).
     noise, cycles, seed, memory_bytes
         As in :func:`iso9283_units`.
     progress : callable, optional
         ``progress(done, total)`` in units, after each chunk.
     """
     distribution, k = check_distribution(distribution, k)
-    robots = _check_count(robots, "robots", 1, 10**8)
+    robots = _check_count(robots, "robots", 1, MAX_ROBOTS)
     cycles = _check_count(cycles, "cycles", 2, MAX_CYCLES)
     seed = _check_seed(seed)
     memory_bytes = check_memory(memory_bytes)

@@ -33,7 +33,7 @@ The checks against the robot and the factors (joint numbers, revolute or prismat
 (:func:`check_iso9283`); solving the cube's poses is left to the run (:mod:`robotol.study.iso9283`).
 
 Public names: ``Iso9283Section``, ``CubeSection``, ``NoiseSection``, ``LimitsSection``, ``NOISE_KEYS``,
-``METRES_PER_UNIT``, ``MAX_ROBOTS``, ``limit_in_robot_unit``, ``iso9283_section(study)``,
+``METRES_PER_UNIT``, ``limit_in_robot_unit``, ``iso9283_section(study)``,
 ``iso9283_noise(study, robot, section)``, ``iso9283_levels(study, section, factors)``,
 ``check_iso9283(study, robot, factors)`` (what ``robotol validate`` checks).
 """
@@ -47,7 +47,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from robotol.errors import StudyFileError
-from robotol.evaluate.iso9283 import DEFAULT_CYCLES, DEFAULT_QUANTILES, MAX_CYCLES, JointNoise
+from robotol.evaluate.iso9283 import DEFAULT_CYCLES, DEFAULT_QUANTILES, MAX_CYCLES, MAX_ROBOTS, JointNoise
 
 if TYPE_CHECKING:
     from robotol.design.factors import ToleranceFactor
@@ -59,7 +59,6 @@ FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
 PositiveFloat = Annotated[float, Field(gt=0.0, allow_inf_nan=False)]
 Row3 = tuple[FiniteFloat, FiniteFloat, FiniteFloat]
 
-MAX_ROBOTS = 10_000_000
 METRES_PER_UNIT = {"m": 1.0, "cm": 0.01, "mm": 0.001, "in": 0.0254, "ft": 0.3048}
 """The length units of robot files, in metres (for limits given in another unit than the robot's)."""
 NOISE_KEYS = {
