@@ -220,3 +220,17 @@ def test_bad_limit_is_refused(limit):
     units = iso9283_units(robot, poses, np.zeros((1, 6, 4)), cycles=2)
     with pytest.raises(RobotolError, match="limit must be a finite length > 0"):
         population_statistics(units, ap_limit=limit)
+
+
+def test_rp_hardly_depends_on_the_units_deviations():
+    # Fixed deviations move every visit of a unit alike: RP changes only at second order (the docs rely on it).
+    robot = load_robot("puma560")
+    poses = joint_poses(robot, [[10, 30, -170, 20, 30, 40], [30, -30, -210, 20, 60, 10]], degrees=True)
+    noise = joint_noise(robot, {joint: ("normal", 2e-5) for joint in range(1, 7)})
+    parameters = ["theta2", "theta3", "a2", "d4"]
+    built = iso9283_population(
+        robot, poses, parameters, np.array([6e-4, 6e-4, 3.5e-4, 3.5e-4]), robots=128, noise=noise, seed=8
+    )
+    nominal = iso9283_units(robot, poses, np.zeros((128, 6, 4)), noise=noise, seed=8)
+    assert built.ap.mean() > 20 * nominal.ap.mean()
+    np.testing.assert_allclose(built.rp, nominal.rp, rtol=1e-2)
