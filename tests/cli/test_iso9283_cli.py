@@ -59,7 +59,8 @@ def test_json_and_report_files(capsys, tmp_path):
     }
     assert json.loads((out_directory / "iso9283.json").read_text(encoding="utf-8")) == data
     markdown = (out_directory / "iso9283.md").read_text(encoding="utf-8")
-    assert data["sentence"].capitalize() in markdown and "figures/iso9283_ap.png" in markdown
+    assert "With these tolerances" in markdown and data["sentence"][1:] + "." in markdown
+    assert "figures/iso9283_ap.png" in markdown and " of robots meet AP <= 0.5 mm" in markdown
     assert (out_directory / "figures" / "iso9283_rp.png").read_bytes().startswith(b"\x89PNG")
 
 

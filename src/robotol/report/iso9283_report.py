@@ -244,7 +244,9 @@ def iso9283_document(result: Iso9283StudyResult, figures: tuple[Figure, ...] | N
     """The ISO 9283 report as a :class:`Document`."""
     drawn = iso9283_figures(result) if figures is None else figures
     poses, position, orientation = iso9283_tables(result)
-    blocks: list = [Paragraph(iso9283_sentence(result).capitalize() + "."), Bullets(_settings(result))]
+    sentence = iso9283_sentence(result)
+    # Only the first letter: str.capitalize would lower-case "AP" and "RP".
+    blocks: list = [Paragraph(sentence[0].upper() + sentence[1:] + "."), Bullets(_settings(result))]
     if result.plan.cube.unreachable:
         blocks.append(Heading("Unreachable poses"))
         blocks.append(Bullets(result.plan.cube.unreachable))
