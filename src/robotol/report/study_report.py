@@ -346,11 +346,19 @@ def study_document(result: StudyResult, figures: tuple[Figure, ...] | None = Non
     return Document(f"robotol study: {result.config.study.name}", tuple(blocks))
 
 
-def write_study_report(result: StudyResult, directory: str | os.PathLike[str], *, force: bool = False) -> Path:
+def write_study_report(
+    result: StudyResult,
+    directory: str | os.PathLike[str],
+    *,
+    force: bool = False,
+    extra_files: dict[str, bytes] | None = None,
+) -> Path:
     """Write the whole report into ``directory`` atomically: it appears complete or not at all.
 
     Files: ``results.json``, one CSV per table, ``figures/*.png``, ``report.md`` and a self-contained
-    ``report.html``. An existing non-empty directory is refused unless ``force`` (then replaced on success).
+    ``report.html``; ``extra_files`` (relative path -> bytes) are written into the same staging directory, so
+    they appear together with the rest or not at all. An existing non-empty directory is refused unless
+    ``force`` (then replaced on success).
 
     Raises
     ------
@@ -369,4 +377,8 @@ def write_study_report(result: StudyResult, directory: str | os.PathLike[str], *
             (figure_directory / f"{figure.name}.png").write_bytes(figure.png)
         (staging / "report.md").write_text(render_markdown(document, FIGURE_DIRECTORY), encoding="utf-8")
         (staging / "report.html").write_text(render_html(document), encoding="utf-8")
+        for name, content in (extra_files or {}).items():
+            path = staging / name
+            path.parent.mkdir(parents=True, exist_ok=True)
+            path.write_bytes(content)
     return Path(directory)
