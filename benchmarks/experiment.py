@@ -22,7 +22,7 @@ import tracemalloc
 
 import numpy as np
 
-from robotol.design import ToleranceCases, full_factorial_design, paper_noise_plan, tolerance_factor
+from robotol.design import ToleranceCases, full_factorial_design, noise_plan, tolerance_factor
 from robotol.evaluate import analytic_estimate, joint_poses, montecarlo_estimate, taguchi_estimate
 from robotol.kinematics import forward_kinematics, load_robot, position_error
 
@@ -60,7 +60,7 @@ def main() -> None:
     robot = load_robot("rhino")
     inner = full_factorial_design([tolerance_factor(f"theta{i}", [0.05, 0.10]) for i in range(1, 6)])
     poses = joint_poses(robot, [22.881, 70.350, 100.075, -228.676, 126.276], degrees=True)
-    noise = paper_noise_plan("rhino")
+    noise = noise_plan(5, array="L16", columns=[0, 1, 3, 7, 14])
     print(f"python {platform.python_version()}, numpy {np.__version__}, {platform.machine()}")
 
     rows = []

@@ -38,10 +38,10 @@ def command_seconds(runs: int) -> list[float]:
 
 def stage_seconds() -> dict[str, float]:
     start = time.perf_counter()
+    from robotol.paper.figures import paper_figures
+    from robotol.paper.report import paper_document
     from robotol.paper.reproduce import reproduce_paper
-    from robotol.report.paper_figures import paper_figures
-    from robotol.report.paper_json import paper_results_text
-    from robotol.report.paper_report import paper_document
+    from robotol.paper.results_json import paper_results_text
 
     imported = time.perf_counter()
     comparison = reproduce_paper()

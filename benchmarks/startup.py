@@ -56,7 +56,9 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--runs", type=int, default=7, help="fresh processes per command (default 7)")
     arguments = parser.parse_args()
-    print(f"python {platform.python_version()}, {platform.machine()}, {os.cpu_count()} CPUs, {arguments.runs} runs each")
+    print(
+        f"python {platform.python_version()}, {platform.machine()}, {os.cpu_count()} CPUs, {arguments.runs} runs each"
+    )
     robotol = robotol_command()
     missing = str(Path(tempfile.gettempdir()) / "robotol-startup-bench-missing" / "study.toml")
     with tempfile.TemporaryDirectory(prefix="robotol-startup-bench-") as directory:

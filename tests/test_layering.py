@@ -6,7 +6,7 @@ from pathlib import Path
 import pytest
 
 SOURCE = Path(__file__).resolve().parents[1] / "src" / "robotol"
-STAGES = ["kinematics", "design", "evaluate", "analysis", "optimize", "study", "paper", "report", "cli"]
+STAGES = ["kinematics", "design", "evaluate", "analysis", "optimize", "study", "report", "paper", "cli"]
 BASE_MODULES = {"errors", "_version", "atomic", "files"}
 
 

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from robotol.design import crossed_experiment, full_factorial_design, noise_plan, paper_noise_plan, tolerance_factor
+from robotol.design import crossed_experiment, full_factorial_design, noise_plan, tolerance_factor
 from robotol.errors import DesignError, UnknownNameError
 from robotol.kinematics import load_robot
 
@@ -31,7 +31,7 @@ def test_automatic_noise_and_mismatches():
     robot = load_robot("rhino")
     inner = full_factorial_design([tolerance_factor(f"theta{i}", [0.05, 0.1]) for i in range(1, 6)])
     assert crossed_experiment(robot, inner).noise.array.name == "L8(2^7)"
-    assert crossed_experiment(robot, inner, paper_noise_plan("rhino")).runs == 512
+    assert crossed_experiment(robot, inner, noise_plan(5, array="L16", columns=[0, 1, 3, 7, 14])).runs == 512
     with pytest.raises(DesignError, match="5 parameters"):
         crossed_experiment(robot, inner, noise_plan(4))
     planar = load_robot("planar2")

@@ -1,28 +1,10 @@
-"""Noise plans: the automatic outer array, the paper's explicit ones, validation."""
+"""Noise plans: the automatic outer array, explicit arrays and columns, validation."""
 
 import numpy as np
 import pytest
 
-from robotol.design import NoisePlan, get_array, noise_plan, paper_noise_plan
+from robotol.design import NoisePlan, get_array, noise_plan
 from robotol.errors import DesignError, UnknownNameError
-
-
-def test_paper_planar_plan_is_the_printed_outer_array():
-    # Section 3's printed outer array: (theta1, theta2, theta3, theta4) with 1 = nominal - tol, 2 = nominal + tol.
-    printed = np.array(
-        [[1, 1, 1, 1], [1, 1, 2, 2], [1, 2, 1, 2], [1, 2, 2, 1], [2, 1, 1, 2], [2, 1, 2, 1], [2, 2, 1, 1], [2, 2, 2, 2]]
-    )
-    plan = paper_noise_plan("planar")
-    np.testing.assert_array_equal(plan.multipliers, np.where(printed == 1, -1.0, 1.0))
-    assert plan.array.name == "L8(2^7)" and plan.one_based_columns == (1, 2, 4, 7) and plan.runs == 8
-
-
-def test_paper_rhino_plan_is_a_resolution_five_half_fraction():
-    plan = paper_noise_plan("rhino")
-    assert plan.one_based_columns == (1, 2, 4, 8, 15) and plan.runs == 16 and plan.factors == 5
-    # Defining relation I = ABCDE: the product of the five columns is constant.
-    products = np.prod(plan.multipliers, axis=1)
-    assert np.all(products == products[0])
 
 
 def test_automatic_plan_is_the_smallest_two_level_array_with_the_best_columns():
@@ -62,8 +44,6 @@ def test_explicit_columns_are_validated():
         noise_plan(4, array="L4")
     with pytest.raises(UnknownNameError, match="valid: 2, 3"):
         noise_plan(2, levels=4)
-    with pytest.raises(UnknownNameError, match="planar, rhino"):
-        paper_noise_plan("puma")
     with pytest.raises(DesignError, match="positive"):
         noise_plan(0)
 

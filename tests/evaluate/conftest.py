@@ -5,7 +5,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from robotol.design import full_factorial_design, paper_noise_plan, tolerance_factor
+from robotol.design import full_factorial_design, noise_plan, tolerance_factor
 from robotol.evaluate import joint_poses
 from robotol.kinematics import load_robot
 
@@ -31,7 +31,12 @@ def planar():
         tolerance_factor("theta1", [0.15, 0.3]),
         tolerance_factor("theta2", [0.15, 0.3]),
     ]
-    return robot, full_factorial_design(factors), joint_poses(robot, [0.0, 0.0]), paper_noise_plan("planar")
+    return (
+        robot,
+        full_factorial_design(factors),
+        joint_poses(robot, [0.0, 0.0]),
+        noise_plan(4, array="L8", columns=[0, 1, 3, 6]),
+    )
 
 
 @pytest.fixture(scope="session")
@@ -40,7 +45,7 @@ def rhino():
     robot = load_robot("rhino")
     factors = [tolerance_factor(f"theta{index}", [0.05, 0.10]) for index in range(1, 6)]
     poses = joint_poses(robot, RHINO_JOINTS_DEG, degrees=True)
-    return robot, full_factorial_design(factors), poses, paper_noise_plan("rhino")
+    return robot, full_factorial_design(factors), poses, noise_plan(5, array="L16", columns=[0, 1, 3, 7, 14])
 
 
 @pytest.fixture(scope="session")
@@ -51,8 +56,3 @@ def table1():
 @pytest.fixture(scope="session")
 def table3():
     return read_table("table3_rhino_position.csv")
-
-
-@pytest.fixture(scope="session")
-def table4():
-    return read_table("table4_rhino_orientation.csv")

@@ -5,9 +5,9 @@ import math
 import numpy as np
 import pytest
 
+from robotol.design import noise_plan
 from robotol.design.factors import tolerance_factor
 from robotol.design.inner import inner_design
-from robotol.design.noise import paper_noise_plan
 from robotol.evaluate.poses import joint_poses
 from robotol.kinematics import load_robot
 from robotol.optimize.costs import FactorCost, ReciprocalCost
@@ -28,7 +28,14 @@ def rhino_result():
     settings = OptimizationSettings(confirmation_samples=20_000, confirmation_seed=3, sobol_samples=1024)
     target = Target("min_sn_db", 35.0, "worst")
     result = optimize_tolerances(
-        robot, poses, factors, costs, target, settings, inner=inner_design(factors), noise=paper_noise_plan("rhino")
+        robot,
+        poses,
+        factors,
+        costs,
+        target,
+        settings,
+        inner=inner_design(factors),
+        noise=noise_plan(5, array="L16", columns=[0, 1, 3, 7, 14]),
     )
     return result
 

@@ -4,8 +4,8 @@ and Table 4's lower panel with both differences (robotol's correct S/N and the a
 import pytest
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 
+from robotol.paper.figures import paper_figures, paper_matplotlib_figures
 from robotol.paper.reproduce import reproduce_paper
-from robotol.report.paper_figures import paper_figures, paper_matplotlib_figures
 
 
 @pytest.fixture(scope="module")

@@ -6,8 +6,8 @@ import re
 import numpy as np
 import pytest
 
+from robotol.paper.report import _anova_table, _case_table, _evidence_table, _series_table, paper_findings
 from robotol.paper.reproduce import reproduce_paper
-from robotol.report.paper_report import _anova_table, _case_table, _evidence_table, _series_table, paper_findings
 
 
 @pytest.fixture(scope="module")

@@ -15,9 +15,9 @@ from pathlib import Path
 from robotol.atomic import atomic_directory
 from robotol.cli._output import add_format_option, print_json
 from robotol.cli.run import check_output_directory
+from robotol.paper.report import paper_summary_text, write_paper_files
 from robotol.paper.reproduce import DEFAULT_SEED, reproduce_paper
-from robotol.report.paper_json import paper_results
-from robotol.report.paper_report import paper_summary_text, write_paper_files
+from robotol.paper.results_json import paper_results
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:

@@ -31,11 +31,8 @@ from robotol.design.inner import InnerDesign as InnerDesign
 from robotol.design.inner import full_factorial_design as full_factorial_design
 from robotol.design.inner import inner_design as inner_design
 from robotol.design.noise import NOISE_LEVELS as NOISE_LEVELS
-from robotol.design.noise import PAPER_PLANAR_NOISE as PAPER_PLANAR_NOISE
-from robotol.design.noise import PAPER_RHINO_NOISE as PAPER_RHINO_NOISE
 from robotol.design.noise import NoisePlan as NoisePlan
 from robotol.design.noise import noise_plan as noise_plan
-from robotol.design.noise import paper_noise_plan as paper_noise_plan
 
 # --- tolerance experiment (issue 4): end ---
 

@@ -17,7 +17,7 @@ Public names
 ``NoisePlan`` (frozen): ``array`` (OrthogonalArray), ``columns`` (0-based), ``levels`` (2 or 3),
 ``multipliers`` (runs, F); properties ``runs``, ``factors``, ``one_based_columns``.
 ``noise_plan(factors, *, array=None, columns=None, levels=2) -> NoisePlan`` (``factors`` is a count);
-``paper_noise_plan(which)`` with ``which`` in ``("planar", "rhino")``; ``NOISE_LEVELS = (2, 3)``.
+``NOISE_LEVELS = (2, 3)``.
 """
 
 from __future__ import annotations
@@ -33,9 +33,6 @@ from robotol.design.catalogue import catalogue_names, get_array
 from robotol.errors import DesignError, UnknownNameError
 
 NOISE_LEVELS: tuple[int, ...] = (2, 3)
-# (array name, 0-based columns) printed in the paper: Section 3 (planar arm) and PAPER-NOTES (Rhino).
-PAPER_PLANAR_NOISE: tuple[str, tuple[int, ...]] = ("L8", (0, 1, 3, 6))
-PAPER_RHINO_NOISE: tuple[str, tuple[int, ...]] = ("L16", (0, 1, 3, 7, 14))
 _STRENGTH_CAP = {2: 4, 3: 3}
 _MULTIPLIERS = {2: np.array([-1.0, 1.0]), 3: np.array([-1.0, 0.0, 1.0])}
 
@@ -203,12 +200,3 @@ def noise_plan(
                     f"column {column} (0-based) of {chosen_array.name} is not a {levels}-level column; valid: {allowed}"
                 )
     return _plan(chosen_array, chosen_columns, levels)
-
-
-def paper_noise_plan(which: str) -> NoisePlan:
-    """The paper's outer arrays: ``"planar"`` = L8 columns 1, 2, 4, 7; ``"rhino"`` = L16 columns 1, 2, 4, 8, 15."""
-    plans = {"planar": PAPER_PLANAR_NOISE, "rhino": PAPER_RHINO_NOISE}
-    if which not in plans:
-        raise UnknownNameError(f"unknown paper noise plan {which!r}; valid: {', '.join(plans)}")
-    name, columns = plans[which]
-    return noise_plan(len(columns), array=name, columns=columns, levels=2)

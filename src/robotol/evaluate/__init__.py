@@ -16,8 +16,6 @@ Estimate, TaguchiEstimate, MonteCarloEstimate, AnalyticEstimate
     Typed results (see robotol.evaluate.results).
 DISTRIBUTIONS, second_moment
     Deviation distributions and their second moments.
-as_published_sn, table4_as_published
-    The paper's incorrect Table 4 recomputed (explains the printed values; not an S/N).
 
 See docs/experiment.md for the whole API.
 """
@@ -25,7 +23,6 @@ See docs/experiment.md for the whole API.
 from robotol.evaluate.analytic import analytic_estimate
 from robotol.evaluate.distributions import DISTRIBUTIONS, second_moment
 from robotol.evaluate.montecarlo import montecarlo_estimate
-from robotol.evaluate.paper_table4 import as_published_sn, table4_as_published
 from robotol.evaluate.poses import NominalPoses, cartesian_poses, joint_poses
 from robotol.evaluate.responses import ORIENTATION_METRICS, RESPONSE_KINDS, response_errors
 from robotol.evaluate.results import AnalyticEstimate, Estimate, MonteCarloEstimate, TaguchiEstimate
@@ -41,13 +38,11 @@ __all__ = [
     "NominalPoses",
     "TaguchiEstimate",
     "analytic_estimate",
-    "as_published_sn",
     "cartesian_poses",
     "joint_poses",
     "montecarlo_estimate",
     "response_errors",
     "second_moment",
-    "table4_as_published",
     "taguchi_errors",
     "taguchi_estimate",
 ]

@@ -18,7 +18,6 @@ import numpy as np
 from robotol._version import __version__
 from robotol.analysis import anova, percent_improvement
 from robotol.errors import StudyFileError, UnknownNameError
-from robotol.evaluate.paper_table4 import table4_as_published
 from robotol.paper import anomalies
 from robotol.paper.comparison import (
     AnovaTableComparison,
@@ -37,6 +36,7 @@ from robotol.paper.printed import (
     PrintedCaseTable,
     PrintedImprovement,
 )
+from robotol.paper.table4 import table4_as_published
 from robotol.study import load_study, run_study
 from robotol.study.result import StudyResult
 from robotol.study.schema import StudyConfig

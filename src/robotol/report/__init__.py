@@ -18,6 +18,7 @@ TerminalProgress, progress_for
 """
 
 from robotol.report.document import (
+    Block,
     Bullets,
     Document,
     FigureBlock,
@@ -34,6 +35,7 @@ from robotol.report.study_report import findings, study_document, write_study_re
 from robotol.report.tables import csv_text, html_table, markdown_table
 
 __all__ = [
+    "Block",
     "Bullets",
     "Document",
     "Figure",

@@ -1,6 +1,6 @@
 """The report of the paper reproduction: every table beside the printed one, the text's numbers, the anomalies.
 
-Built on the report's document model (:mod:`robotol.report.document`) and figure machinery; this module only
+Built on the report's document model (:mod:`robotol.report`) and figure machinery; this module only
 decides what the reproduction shows and how its numbers are rounded (S/N to the paper's printed decimals plus
 robotol's four, differences to four decimals).
 
@@ -23,22 +23,22 @@ from robotol.paper.comparison import (
     CaseTableComparison,
     PaperComparison,
 )
-from robotol.report.document import (
+from robotol.paper.figures import paper_figures
+from robotol.paper.results_json import paper_results_text
+from robotol.report import (
     Block,
     Bullets,
     Document,
+    Figure,
     FigureBlock,
     Heading,
     Paragraph,
     TableBlock,
+    format_cell,
     render_html,
     render_markdown,
 )
-from robotol.report.figures import Figure
-from robotol.report.format import format_cell
-from robotol.report.paper_figures import paper_figures
-from robotol.report.paper_json import paper_results_text
-from robotol.study.tables import Column, ResultTable
+from robotol.study import Column, ResultTable
 
 FIGURE_DIRECTORY = "figures"
 _STUDY_NAMES = {"two_link": "two-link arm", "rhino": "Rhino robot"}

@@ -1,6 +1,6 @@
 """The paper's Table 4 as published: a recomputation that explains its (incorrect) values.
 
-Table 4 ("orientation accuracy", Rhino) is not a correct S/N (shared/PAPER-NOTES.md item 4): doubling every
+Table 4 ("orientation accuracy", Rhino) is not a correct S/N (docs/paper.md, the anomalies): doubling every
 tolerance must lower a smaller-the-better S/N by 20 log10 2 = 6.02 dB, yet the printed column falls 16.99 dB,
 monotonically with the case number. It is reproduced by
 
@@ -21,12 +21,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from robotol.design.factors import ToleranceCases
-from robotol.design.inner import InnerDesign
-from robotol.design.noise import NoisePlan
-from robotol.evaluate.poses import NominalPoses
-from robotol.evaluate.sn import sn_from_mean_square
-from robotol.evaluate.taguchi import taguchi_estimate
+from robotol.design import InnerDesign, NoisePlan, ToleranceCases
+from robotol.evaluate import NominalPoses, taguchi_estimate
 
 
 def as_published_sn(mean_error_rad: np.ndarray) -> np.ndarray:
@@ -37,7 +33,7 @@ def as_published_sn(mean_error_rad: np.ndarray) -> np.ndarray:
     mean_error_rad : ndarray (cases, ...)
         Per-case mean (over runs or samples) of the RPY orientation error, radians; cases in table order.
     """
-    return sn_from_mean_square(np.cumsum(np.asarray(mean_error_rad, dtype=float), axis=0))
+    return -10.0 * np.log10(np.cumsum(np.asarray(mean_error_rad, dtype=float), axis=0))
 
 
 def table4_as_published(

@@ -1,7 +1,7 @@
 """The reproduction's figures, drawn on matplotlib's Agg canvas with the report's figure machinery.
 
 Each figure sets robotol's numbers against the paper's printed ones. ``paper_figures(comparison)`` returns them in
-report order as :class:`robotol.report.figures.Figure` (name, title, PNG bytes); the title doubles as the caption.
+report order as :class:`robotol.report.Figure` (name, title, PNG bytes); the title doubles as the caption.
 
 Public names: ``paper_figures``, ``paper_matplotlib_figures`` (the same figures undrawn, for tests of their
 layout).
@@ -13,7 +13,7 @@ import numpy as np
 from matplotlib.figure import Figure as MatplotlibFigure
 
 from robotol.paper.comparison import Anomaly, AnovaTableComparison, CaseTableComparison, PaperComparison
-from robotol.report.figures import Figure, png_bytes
+from robotol.report import Figure, png_bytes
 
 _STUDY_NAMES = {"two_link": "two-link arm", "rhino": "Rhino robot"}
 # Legends sit to the right of the axes, outside the data (a test checks they overlap no axes and that every label

@@ -1,8 +1,34 @@
-"""Table 4: the correct orientation S/N, and the as-published recomputation (PAPER-NOTES item 4)."""
+"""Table 4: the correct orientation S/N, and the as-published recomputation (anomaly 4 of docs/paper.md)."""
+
+from pathlib import Path
 
 import numpy as np
+import pytest
 
-from robotol.evaluate import as_published_sn, montecarlo_estimate, table4_as_published, taguchi_estimate
+from robotol.design import full_factorial_design, tolerance_factor
+from robotol.evaluate import joint_poses, montecarlo_estimate, taguchi_estimate
+from robotol.kinematics import load_robot
+from robotol.paper.noise import paper_noise_plan
+from robotol.paper.table4 import as_published_sn, table4_as_published
+
+TABLE4 = Path(__file__).resolve().parents[1] / "data" / "experiment" / "table4_rhino_orientation.csv"
+
+
+@pytest.fixture(scope="module")
+def rhino():
+    """(robot, inner design, poses, noise plan) of the paper's Section 4.2."""
+    robot = load_robot("rhino")
+    factors = [tolerance_factor(f"theta{index}", [0.05, 0.10]) for index in range(1, 6)]
+    poses = joint_poses(robot, (22.881, 70.350, 100.075, -228.676, 126.276), degrees=True)
+    return robot, full_factorial_design(factors), poses, paper_noise_plan("rhino")
+
+
+@pytest.fixture(scope="module")
+def table4():
+    """The printed Table 4 columns, by header name."""
+    lines = [line for line in TABLE4.read_text(encoding="utf-8").splitlines() if not line.startswith("#")]
+    rows = np.array([[float(value) for value in line.split(",")] for line in lines[1:]])
+    return {key: rows[:, index] for index, key in enumerate(lines[0].split(","))}
 
 
 def test_as_published_function_reproduces_printed_table4(rhino, table4):
