@@ -8,9 +8,7 @@ the full API.
 
 from __future__ import annotations
 
-import importlib
-from typing import Any
-
+from robotol._lazy import lazy_attributes
 from robotol._version import __version__
 from robotol.errors import RobotolError
 
@@ -58,14 +56,4 @@ _PUBLIC = {
 __all__ = ["RobotolError", "__version__", *sorted(_PUBLIC)]
 
 
-def __getattr__(name: str) -> Any:
-    module_name = _PUBLIC.get(name)
-    if module_name is None:
-        raise AttributeError(f"module 'robotol' has no attribute {name!r}")
-    value = getattr(importlib.import_module(module_name), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(_PUBLIC))
+__getattr__, __dir__ = lazy_attributes(globals(), _PUBLIC)

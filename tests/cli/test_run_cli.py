@@ -190,8 +190,9 @@ def no_run(monkeypatch):
     def refuse(*arguments, **keywords):
         raise AssertionError("the run started before --out was checked")
 
-    monkeypatch.setattr("robotol.cli.run.run_study", refuse)
-    monkeypatch.setattr("robotol.cli.paper.reproduce_paper", refuse)
+    # The commands import these when they need them, so they are replaced where they are looked up.
+    monkeypatch.setattr("robotol.study.run_study", refuse)
+    monkeypatch.setattr("robotol.paper.reproduce.reproduce_paper", refuse)
 
 
 def _bad_out(tmp_path, case):

@@ -34,7 +34,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import stats
+from scipy import special
 
 from robotol.analysis._design import checked_factor_names, level_counts, level_table_array, run_values
 from robotol.analysis.lenth import LenthResult, lenth_analysis
@@ -327,7 +327,7 @@ def anova(
     for name in term_names:
         is_pooled = name in pooled
         f_value = math.nan if is_pooled or error_df == 0 else _ratio(mean_squares[name], error_ms)
-        p_value = math.nan if math.isnan(f_value) else float(stats.f.sf(f_value, degrees[name], error_df))
+        p_value = math.nan if math.isnan(f_value) else float(special.fdtrc(degrees[name], error_df, f_value))
         rows.append(
             AnovaRow(
                 source=name,

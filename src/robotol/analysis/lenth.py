@@ -12,7 +12,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import stats
+from scipy import special
 
 from robotol.errors import DesignError
 
@@ -56,8 +56,8 @@ def lenth_analysis(effects: np.ndarray, sources: Sequence[str], alpha: float = 0
     pseudo_standard_error = float(1.5 * np.median(trimmed)) if trimmed.size else 0.0
     degrees = values.size / 3.0
     gamma = (1.0 + (1.0 - alpha) ** (1.0 / values.size)) / 2.0
-    margin = float(stats.t.ppf(1.0 - alpha / 2.0, degrees) * pseudo_standard_error)
-    simultaneous = float(stats.t.ppf(gamma, degrees) * pseudo_standard_error)
+    margin = float(special.stdtrit(degrees, 1.0 - alpha / 2.0) * pseudo_standard_error)
+    simultaneous = float(special.stdtrit(degrees, gamma) * pseudo_standard_error)
     with np.errstate(divide="ignore", invalid="ignore"):
         t_ratios = values / pseudo_standard_error
     values.setflags(write=False)

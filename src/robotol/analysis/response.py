@@ -9,7 +9,6 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import stats
 
 from robotol.analysis._design import checked_factor_names, level_counts, level_table_array, run_values
 from robotol.errors import DesignError, UnknownNameError
@@ -70,6 +69,12 @@ def _level_means(table: np.ndarray, counts: Sequence[int], column: int, values: 
     return means
 
 
+def descending_ranks(values: np.ndarray) -> np.ndarray:
+    """Rank 1 for the largest of ``values`` (F,), ties sharing the best rank (``scipy.stats.rankdata``'s "min")."""
+    values = np.asarray(values, dtype=float)
+    return 1 + np.sum(values[np.newaxis, :] > values[:, np.newaxis], axis=1)
+
+
 def response_table(
     level_table: np.ndarray,
     sn: np.ndarray,
@@ -95,7 +100,7 @@ def response_table(
     run_means = None if response is None else run_values(response, table.shape[0], "response").mean(axis=1)
     sn_means = [_level_means(table, counts, column, sn_values) for column in range(len(names))]
     deltas = np.array([np.ptp(means) for means in sn_means])
-    ranks = stats.rankdata(-deltas, method="min").astype(int)
+    ranks = descending_ranks(deltas)
     lines = []
     for column, name in enumerate(names):
         response_means = None if run_means is None else _level_means(table, counts, column, run_means)

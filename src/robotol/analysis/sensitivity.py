@@ -28,8 +28,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import stats
 
+from robotol.analysis.response import descending_ranks
 from robotol.design.experiment import scaled_deviations
 from robotol.design.factors import parameter_flat_indices
 from robotol.errors import RobotolError, UnknownNameError
@@ -84,6 +84,8 @@ class SobolIndices:
 
 
 def _distributions(tolerances: np.ndarray, distribution: str, k: float) -> list:
+    from scipy import stats
+
     if distribution not in SOBOL_DISTRIBUTIONS:
         raise UnknownNameError(f"unknown distribution {distribution!r}; valid: {', '.join(SOBOL_DISTRIBUTIONS)}")
     if not (np.isfinite(k) and k > 0.0):
@@ -163,6 +165,8 @@ def sobol_indices(
         first = total = np.ones((poses.count, 1))
         evaluations = 0
     else:
+        from scipy import stats  # imported here: scipy.stats alone takes about 0.35 s to import
+
         outcome = stats.sobol_indices(func=error_of, n=int(samples), dists=dists, rng=np.random.default_rng(seed))
         first = np.asarray(outcome.first_order, dtype=float).reshape(poses.count, len(names))
         total = np.asarray(outcome.total_order, dtype=float).reshape(poses.count, len(names))
@@ -232,7 +236,7 @@ def _snap_ties(values: np.ndarray, relative: float = 1e-9) -> np.ndarray:
 
 
 def _ranks(importance: np.ndarray) -> np.ndarray:
-    ranks = stats.rankdata(-importance, method="min").astype(int)
+    ranks = descending_ranks(importance)
     ranks.setflags(write=False)
     return ranks
 
@@ -260,6 +264,8 @@ def rank_agreement(parameters: Sequence[str], sobol_total: np.ndarray, anova: np
     # Values equal to round-off (the planar arm's two links enter the S/N symmetrically) are ties, not a ranking.
     sobol, variance = _snap_ties(sobol), _snap_ties(variance)
     if len(names) >= 2 and np.ptp(sobol) > 0.0 and np.ptp(variance) > 0.0:
+        from scipy import stats
+
         outcome = stats.kendalltau(sobol, variance)
         tau, p_value = float(outcome.statistic), float(outcome.pvalue)
     else:

@@ -14,21 +14,14 @@ from __future__ import annotations
 
 import argparse
 import math
+from typing import TYPE_CHECKING
 
-import numpy as np
-
-from robotol.analysis import (
-    anova,
-    measured_sn,
-    predict,
-    read_measurements,
-    response_table,
-)
 from robotol.cli._output import add_format_option, print_json
-from robotol.design import full_factorial, get_array
 from robotol.errors import DesignError
-from robotol.evaluate.sn import SN_KINDS
-from robotol.report.analysis_text import analysis_text
+from robotol.options import SN_KINDS
+
+if TYPE_CHECKING:
+    import numpy as np
 
 FULL_FACTORIAL_NAMES = ("full-factorial", "full")
 
@@ -87,6 +80,8 @@ def _integers(text: str, what: str) -> list[int]:
 
 
 def _level_table(arguments: argparse.Namespace, factors: list[str]) -> tuple[str, np.ndarray, list[int] | None]:
+    from robotol.design import full_factorial, get_array
+
     if arguments.array.lower() in FULL_FACTORIAL_NAMES:
         if arguments.columns:
             raise DesignError("--columns does not apply to --array full-factorial (one column per factor)")
@@ -114,6 +109,11 @@ def _number(value: float) -> float | None:
 
 
 def _run(arguments: argparse.Namespace) -> int:
+    import numpy as np
+
+    from robotol.analysis import anova, measured_sn, predict, read_measurements, response_table
+    from robotol.report.analysis_text import analysis_text
+
     factors = _split([arguments.factors])
     if not factors:
         raise DesignError("--factors is empty; give the factor names, comma-separated")

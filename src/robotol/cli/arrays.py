@@ -10,12 +10,14 @@ Factors and columns are 1-based here, as in Taguchi's tables.
 from __future__ import annotations
 
 import argparse
+from typing import TYPE_CHECKING
 
 from robotol.cli._output import add_format_option, print_json
-from robotol.design.assignment import DEFAULT_SEARCH_LIMIT, Assignment, choose_array
-from robotol.design.catalogue import catalogue_names, get_array
-from robotol.design.interactions import interaction_table
 from robotol.errors import DesignError
+from robotol.options import DEFAULT_SEARCH_LIMIT
+
+if TYPE_CHECKING:
+    from robotol.design.assignment import Assignment
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -61,6 +63,8 @@ def _missing_action(arguments: argparse.Namespace) -> int:
 
 
 def _list(arguments: argparse.Namespace) -> int:
+    from robotol.design.catalogue import catalogue_names, get_array
+
     arrays = [get_array(name) for name in catalogue_names()]
     if arguments.format == "json":
         print_json([{"name": a.name, "runs": a.runs, "levels": list(a.levels)} for a in arrays])
@@ -74,6 +78,8 @@ def _list(arguments: argparse.Namespace) -> int:
 
 
 def _show(arguments: argparse.Namespace) -> int:
+    from robotol.design.catalogue import get_array
+
     array = get_array(arguments.name)
     table = array.one_based().tolist()
     if arguments.format == "json":
@@ -90,6 +96,9 @@ def _show(arguments: argparse.Namespace) -> int:
 
 
 def _interactions(arguments: argparse.Namespace) -> int:
+    from robotol.design.catalogue import get_array
+    from robotol.design.interactions import interaction_table
+
     array = get_array(arguments.name)
     table = interaction_table(array)
     if arguments.format == "json":
@@ -150,6 +159,8 @@ def _placement_text(assignment: Assignment) -> list[str]:
 
 
 def _choose(arguments: argparse.Namespace) -> int:
+    from robotol.design.assignment import choose_array
+
     levels = _parse_levels(arguments.levels)
     assignment = choose_array(
         levels, _parse_interactions(arguments.interactions, len(levels)), search_limit=arguments.search_limit

@@ -4,11 +4,8 @@ from __future__ import annotations
 
 import argparse
 
-import numpy as np
-
 from robotol.cli._output import add_format_option, print_json
 from robotol.errors import KinematicsError
-from robotol.kinematics import forward_kinematics, load_robot, rpy_angles
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -29,6 +26,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def _run(arguments: argparse.Namespace) -> int:
+    import numpy as np
+
+    from robotol.kinematics import forward_kinematics, load_robot, rpy_angles
+
     robot = load_robot(arguments.robot)
     values = np.array(arguments.joints, dtype=float)
     if values.shape != (robot.n_joints,):

@@ -8,8 +8,6 @@ from pathlib import Path
 
 from robotol.atomic import write_text_atomic
 from robotol.errors import OutputError
-from robotol.study import starter_study
-from robotol.study.starter import report_directory_name
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -54,6 +52,9 @@ def _study_path(out: str) -> Path:
 
 def init_command(arguments: argparse.Namespace) -> int:
     """Write the starter file; refuse to overwrite unless ``--force``."""
+    from robotol.study import starter_study
+    from robotol.study.starter import report_directory_name
+
     target = _study_path(arguments.out)
     if target.exists() and not arguments.force:
         raise OutputError(f"{target}: already exists (use --force to overwrite it)")

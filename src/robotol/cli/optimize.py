@@ -20,8 +20,6 @@ import argparse
 
 from robotol.cli._output import add_format_option, print_json
 from robotol.errors import InfeasibleTargetError
-from robotol.report.optimize_text import infeasible_message, optimization_document, optimization_text
-from robotol.study.optimize_section import optimize_study
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -38,6 +36,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def _run(arguments: argparse.Namespace) -> int:
+    from robotol.report.optimize_text import infeasible_message, optimization_document, optimization_text
+    from robotol.study.optimize_section import optimize_study
+
     result = optimize_study(arguments.study)
     if not result.allocation.feasible:
         raise InfeasibleTargetError(infeasible_message(result))

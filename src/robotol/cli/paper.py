@@ -15,13 +15,12 @@ from pathlib import Path
 from robotol.atomic import atomic_directory
 from robotol.cli._output import add_format_option, print_json
 from robotol.cli.run import check_output_directory
-from robotol.paper.report import paper_summary_text, write_paper_files
-from robotol.paper.reproduce import DEFAULT_SEED, reproduce_paper
-from robotol.paper.results_json import paper_results
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``paper`` subcommand."""
+    from robotol.paper import DEFAULT_SEED
+
     parser = subparsers.add_parser(
         "paper",
         help="reproduce the paper's tables and write the comparison report",
@@ -48,6 +47,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def run(arguments: argparse.Namespace) -> int:
     """Run the reproduction and write the report; print a summary (text) or results.json (json)."""
+    from robotol.paper.report import paper_summary_text, write_paper_files
+    from robotol.paper.reproduce import reproduce_paper
+    from robotol.paper.results_json import paper_results
+
     # Refused before any computation: a file, a non-empty DIR without --force, the current directory or a parent,
     # a parent directory that is missing or cannot be written, a name that is not UTF-8.
     check_output_directory(Path(arguments.out), force=arguments.force)

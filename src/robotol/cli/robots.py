@@ -3,13 +3,13 @@
 from __future__ import annotations
 
 import argparse
-from typing import Any
-
-import numpy as np
+from typing import TYPE_CHECKING, Any
 
 from robotol.cli._output import add_format_option, print_json
 from robotol.errors import UnknownNameError
-from robotol.kinematics import Robot, builtin_robot_names, load_robot
+
+if TYPE_CHECKING:
+    from robotol.kinematics import Robot
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -37,6 +37,8 @@ def _number(value: float) -> str:
 
 
 def _list(arguments: argparse.Namespace) -> int:
+    from robotol.kinematics import builtin_robot_names, load_robot
+
     robots = [load_robot(name) for name in builtin_robot_names()]
     if arguments.format == "json":
         print_json(
@@ -68,6 +70,8 @@ def _table(rows: list[tuple[str, ...]]) -> str:
 
 
 def _link_records(robot: Robot) -> list[dict[str, Any]]:
+    import numpy as np
+
     records = []
     for index, (joint_type, row, limits) in enumerate(
         zip(robot.joint_types, robot.dh, robot.joint_limits, strict=True)
@@ -89,6 +93,10 @@ def _link_records(robot: Robot) -> list[dict[str, Any]]:
 
 
 def _show(arguments: argparse.Namespace) -> int:
+    import numpy as np
+
+    from robotol.kinematics import load_robot
+
     robot = load_robot(arguments.robot)
     links = _link_records(robot)
     if arguments.format == "json":

@@ -10,8 +10,7 @@ from pathlib import Path
 
 from robotol.cli._output import add_format_option, print_json
 from robotol.errors import OutputError
-from robotol.report import findings, progress_for, write_study_report
-from robotol.study import result_to_json_data, run_study
+from robotol.study.reading import read_study_bytes
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -100,6 +99,11 @@ def run_command(arguments: argparse.Namespace) -> int:
     out = Path(arguments.out)
     # Refuse an output directory that cannot or must not be replaced before the (possibly long) run, not after it.
     check_output_directory(out, force=arguments.force, keep=[Path(arguments.study)])
+    # A missing or unreadable study file is refused before the pipeline's imports (about a second).
+    read_study_bytes(arguments.study)
+    from robotol.report import findings, progress_for, write_study_report
+    from robotol.study import result_to_json_data, run_study
+
     progress = progress_for()
     try:
         result = run_study(arguments.study, progress=progress)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 
 from robotol.cli._output import add_format_option, print_json
-from robotol.study import load_study, planned_evaluations
+from robotol.study.reading import read_study_bytes
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -23,6 +23,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def validate_command(arguments: argparse.Namespace) -> int:
     """Validate; print the one-line summary; return the exit code (errors raise and exit 2)."""
+    # A missing or unreadable study file is refused before the pipeline's imports (about a second).
+    read_study_bytes(arguments.study)
+    from robotol.study import load_study, planned_evaluations
+
     resolved = load_study(arguments.study)
     config = resolved.study.config
     summary = {

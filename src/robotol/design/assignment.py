@@ -37,11 +37,11 @@ from robotol.design.arrays import OrthogonalArray
 from robotol.design.catalogue import catalogue_names, galois_field, get_array, regular_generators, regular_parameters
 from robotol.design.interactions import contrast_basis, product_basis, spaces_overlap
 from robotol.errors import DesignError
+from robotol.options import DEFAULT_SEARCH_LIMIT as DEFAULT_SEARCH_LIMIT
 
 PlacementKind = Literal["column", "dummy", "merged"]
 LimitAction = Literal["error", "continue"]
 _LIMIT_ACTIONS = ("error", "continue")
-DEFAULT_SEARCH_LIMIT = 25_000
 _TOLERANCE = 1e-9
 # Pools up to this many candidates get every interaction with a placed partner computed at once.
 _WHOLE_POOL = 400

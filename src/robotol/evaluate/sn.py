@@ -11,14 +11,11 @@ Public names: ``SN_KINDS``, ``SNKind``, ``sn_smaller_the_better``, ``sn_larger_t
 
 from __future__ import annotations
 
-from typing import Literal, get_args
-
 import numpy as np
 
 from robotol.errors import DesignError, UnknownNameError
-
-SNKind = Literal["smaller", "larger", "nominal", "nominal-variance"]
-SN_KINDS: tuple[str, ...] = get_args(SNKind)
+from robotol.options import SN_KINDS as SN_KINDS
+from robotol.options import SNKind as SNKind
 
 
 def sn_from_mean_square(mean_square: np.ndarray | float) -> np.ndarray:

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import numpy as np
-from scipy.optimize import least_squares
 
 from robotol.errors import KinematicsError, UnreachablePoseError
 from robotol.kinematics.forward import forward_kinematics
@@ -143,6 +142,8 @@ def inverse_kinematics(
         first = robot.check_joints(initial)
         if first.shape != (robot.n_joints,):
             raise KinematicsError(f"initial joints must have shape ({robot.n_joints},); got {first.shape}")
+    from scipy.optimize import least_squares  # imported here: scipy.optimize takes about 0.4 s to import
+
     rng = np.random.default_rng(seed)
     starts = [np.clip(first, lower, upper)] + [rng.uniform(lower, upper) for _ in range(restarts)]
     best = (np.inf, np.inf)

@@ -27,7 +27,6 @@ from dataclasses import dataclass
 from typing import Literal, get_args
 
 import numpy as np
-from scipy.optimize import minimize
 
 from robotol.errors import DesignError, RobotolError, UnknownNameError
 from robotol.evaluate.sn import sn_from_mean_square
@@ -261,6 +260,8 @@ class _Continuous:
         return np.log(np.clip(self.upper * shrink, self.lower, self.upper))
 
     def solve(self, ceiling: float, starts: Sequence[np.ndarray]) -> np.ndarray | None:
+        from scipy.optimize import minimize  # imported here: scipy.optimize takes about 0.4 s to import
+
         rows = self.rows / ceiling
         constraint = {
             "type": "ineq",

@@ -13,39 +13,37 @@ EvaluationComparison, Anomaly, Quantity, Series
 printed
     The paper's printed numbers with where each is printed (:mod:`robotol.paper.printed`).
 anomalies
-    The seven anomalies of PAPER-NOTES.md, each computed from robotol's results (:mod:`robotol.paper.anomalies`).
+    The paper's seven anomalies (docs/paper.md), each computed from robotol's results (:mod:`robotol.paper.anomalies`).
 
 See docs/paper.md.
 """
 
-from robotol.paper import anomalies, printed
-from robotol.paper.comparison import (
-    Anomaly,
-    AnovaTableComparison,
-    CaseTableComparison,
-    ChoiceComparison,
-    EvaluationComparison,
-    ImprovementComparison,
-    PaperComparison,
-    Quantity,
-    Series,
-)
-from robotol.paper.reproduce import DEFAULT_SEED, STUDY_FILES, reproduce_paper, study_path
+from __future__ import annotations
 
-__all__ = [
-    "DEFAULT_SEED",
-    "STUDY_FILES",
-    "Anomaly",
-    "AnovaTableComparison",
-    "CaseTableComparison",
-    "ChoiceComparison",
-    "EvaluationComparison",
-    "ImprovementComparison",
-    "PaperComparison",
-    "Quantity",
-    "Series",
-    "anomalies",
-    "printed",
-    "reproduce_paper",
-    "study_path",
-]
+from robotol._lazy import lazy_attributes
+
+# The Monte Carlo seed of both studies unless ``robotol paper --seed`` gives another (here, so that the command's
+# help does not import the reproduction).
+DEFAULT_SEED = 0
+
+_NAMES = {
+    "anomalies": "robotol.paper.anomalies",
+    "printed": "robotol.paper.printed",
+    "Anomaly": "robotol.paper.comparison",
+    "AnovaTableComparison": "robotol.paper.comparison",
+    "CaseTableComparison": "robotol.paper.comparison",
+    "ChoiceComparison": "robotol.paper.comparison",
+    "EvaluationComparison": "robotol.paper.comparison",
+    "ImprovementComparison": "robotol.paper.comparison",
+    "PaperComparison": "robotol.paper.comparison",
+    "Quantity": "robotol.paper.comparison",
+    "Series": "robotol.paper.comparison",
+    "STUDY_FILES": "robotol.paper.reproduce",
+    "reproduce_paper": "robotol.paper.reproduce",
+    "study_path": "robotol.paper.reproduce",
+}
+
+__all__ = ["DEFAULT_SEED", *sorted(_NAMES)]
+
+
+__getattr__, __dir__ = lazy_attributes(globals(), _NAMES)

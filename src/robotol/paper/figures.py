@@ -9,11 +9,15 @@ layout).
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-from matplotlib.figure import Figure as MatplotlibFigure
 
 from robotol.paper.comparison import Anomaly, AnovaTableComparison, CaseTableComparison, PaperComparison
-from robotol.report import Figure, png_bytes
+from robotol.report import Figure, new_figure, png_bytes
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure as MatplotlibFigure
 
 _STUDY_NAMES = {"two_link": "two-link arm", "rhino": "Rhino robot"}
 # Legends sit to the right of the axes, outside the data (a test checks they overlap no axes and that every label
@@ -23,7 +27,7 @@ _LEGEND = {"loc": "upper left", "bbox_to_anchor": (1.01, 1.0), "borderaxespad": 
 
 def _subplots(*args, adjust: dict[str, float], **options):
     # A fixed layout: matplotlib's constrained layout doubles the drawing time of these simple figures.
-    figure = MatplotlibFigure(figsize=options.pop("figsize"))
+    figure = new_figure(figsize=options.pop("figsize"))
     figure.subplots_adjust(**adjust)
     return figure, figure.subplots(*args, **options)
 

@@ -18,7 +18,7 @@ import numpy as np
 from robotol._version import __version__
 from robotol.analysis import anova, percent_improvement
 from robotol.errors import StudyFileError, UnknownNameError
-from robotol.paper import anomalies
+from robotol.paper import DEFAULT_SEED, anomalies
 from robotol.paper.comparison import (
     AnovaTableComparison,
     CaseTableComparison,
@@ -42,7 +42,6 @@ from robotol.study.result import StudyResult
 from robotol.study.schema import StudyConfig
 
 STUDY_FILES: dict[str, str] = {"two_link": "two_link.toml", "rhino": "rhino.toml"}
-DEFAULT_SEED = 0
 """The Monte Carlo seed ``robotol paper`` uses unless told otherwise. With 10,000 samples a seed moves every S/N by
 up to about 0.1 dB (the 95 % interval is +-0.115 dB); seed 0 keeps both printed Monte Carlo columns within 0.1 dB,
 as the estimator's own test (tests/evaluate/test_montecarlo.py) does with the same seed."""

@@ -28,7 +28,7 @@ from robotol.report.document import (
     render_html,
     render_markdown,
 )
-from robotol.report.figures import Figure, png_bytes, study_figures
+from robotol.report.figures import Figure, new_figure, png_bytes, study_figures
 from robotol.report.format import csv_cell, format_cell, format_number
 from robotol.report.progress import TerminalProgress, progress_for
 from robotol.report.study_report import findings, study_document, write_study_report
@@ -51,6 +51,7 @@ __all__ = [
     "format_number",
     "html_table",
     "markdown_table",
+    "new_figure",
     "png_bytes",
     "progress_for",
     "render_html",

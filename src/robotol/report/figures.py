@@ -9,12 +9,14 @@ from __future__ import annotations
 import io
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-from matplotlib.backends.backend_agg import FigureCanvasAgg
-from matplotlib.figure import Figure as MatplotlibFigure
 
 from robotol.study.result import StudyAnalysis, StudyResult
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure as MatplotlibFigure
 
 _COLOURS = {"taguchi": "#1f77b4", "montecarlo": "#d62728", "analytic": "#2ca02c"}
 _MARKERS = {"taguchi": "o", "montecarlo": "s", "analytic": "^"}
@@ -31,8 +33,20 @@ class Figure:
     png: bytes
 
 
+def new_figure(**options: Any) -> MatplotlibFigure:
+    """A matplotlib figure (``matplotlib.figure.Figure(**options)``) for :func:`png_bytes` to render.
+
+    matplotlib is imported on the first figure, not with this module: it takes about half a second.
+    """
+    from matplotlib.figure import Figure as MatplotlibFigure
+
+    return MatplotlibFigure(**options)
+
+
 def png_bytes(figure: MatplotlibFigure) -> bytes:
     """Render a matplotlib figure to PNG bytes (no timestamp metadata, so equal figures give equal bytes)."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
     FigureCanvasAgg(figure)
     buffer = io.BytesIO()
     figure.savefig(buffer, format="png", dpi=DPI, metadata={"Software": None})
@@ -42,7 +56,7 @@ def png_bytes(figure: MatplotlibFigure) -> bytes:
 def sn_per_case_figure(result: StudyResult, response: str) -> Figure:
     """S/N of every case by every estimator (Monte Carlo with its confidence interval)."""
     aggregate = result.analysis_settings(response).aggregate
-    figure = MatplotlibFigure(figsize=(max(6.0, 0.28 * result.design.cases + 3.0), 3.8))
+    figure = new_figure(figsize=(max(6.0, 0.28 * result.design.cases + 3.0), 3.8))
     axes = figure.add_subplot()
     cases = np.arange(1, result.design.cases + 1)
     estimates = [item for item in result.estimates if item.response == response]
@@ -87,7 +101,7 @@ def main_effects_figure(analysis: StudyAnalysis, result: StudyResult) -> Figure:
     count = len(lines)
     columns = min(count, 5)
     rows = math.ceil(count / columns)
-    figure = MatplotlibFigure(figsize=(2.3 * columns + 0.6, 2.5 * rows + 0.4))
+    figure = new_figure(figsize=(2.3 * columns + 0.6, 2.5 * rows + 0.4))
     axes_grid = figure.subplots(rows, columns, squeeze=False, sharey=True)
     units = {factor.name: factor.unit for factor in result.factors}
     tolerances = {factor.name: factor.tolerances for factor in result.factors}
@@ -117,7 +131,7 @@ def anova_contributions_figure(analysis: StudyAnalysis) -> Figure:
     names = [row.source for row in rows]
     values = np.array([row.contribution_percent for row in rows], dtype=float)
     values = np.where(np.isfinite(values), values, 0.0)
-    figure = MatplotlibFigure(figsize=(6.0, 0.35 * len(rows) + 1.4))
+    figure = new_figure(figsize=(6.0, 0.35 * len(rows) + 1.4))
     axes = figure.add_subplot()
     positions = np.arange(len(rows))[::-1]
     colours = ["#bbbbbb" if name == "error" else _COLOURS.get(analysis.estimator, "#333333") for name in names]
@@ -138,7 +152,7 @@ def sn_per_pose_figure(result: StudyResult, response: str, estimator: str) -> Fi
     """A heat map of the S/N of every case (rows) at every pose (columns)."""
     estimate = result.estimate(response, estimator)
     cases, poses = estimate.sn.shape
-    figure = MatplotlibFigure(figsize=(min(12.0, 0.55 * poses + 3.0), min(10.0, 0.25 * cases + 1.8)))
+    figure = new_figure(figsize=(min(12.0, 0.55 * poses + 3.0), min(10.0, 0.25 * cases + 1.8)))
     axes = figure.add_subplot()
     image = axes.imshow(estimate.sn, aspect="auto", cmap="viridis", interpolation="nearest")
     colour_bar = figure.colorbar(image, ax=axes)

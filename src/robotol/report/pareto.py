@@ -1,17 +1,15 @@
 """The Pareto front of an optimisation: cost against S/N, with the target and the chosen design marked.
 
-Written by the optimisation engineer (issue 8) for the report engineer to render; it follows the conventions of
-:mod:`robotol.report.figures` (matplotlib's Agg canvas, no pyplot, PNG bytes through ``png_bytes``).
+It follows the conventions of :mod:`robotol.report.figures` (matplotlib's Agg canvas, no pyplot, PNG bytes
+through ``png_bytes``).
 
 Public names: ``plot_pareto(result, ax)``, ``pareto_figure(result) -> Figure``.
 """
 
 from __future__ import annotations
 
-from matplotlib.figure import Figure as MatplotlibFigure
-
 from robotol.optimize.run import OptimizationResult
-from robotol.report.figures import Figure, png_bytes
+from robotol.report.figures import Figure, new_figure, png_bytes
 from robotol.report.format import format_number
 
 
@@ -54,7 +52,7 @@ def plot_pareto(result: OptimizationResult, ax) -> None:
 
 def pareto_figure(result: OptimizationResult) -> Figure:
     """The Pareto front as a report :class:`~robotol.report.figures.Figure` (``pareto.png``)."""
-    figure = MatplotlibFigure(figsize=(6.4, 4.2))
+    figure = new_figure(figsize=(6.4, 4.2))
     ax = figure.add_subplot(1, 1, 1)
     plot_pareto(result, ax)
     ax.set_title("Cost against S/N: the non-dominated tolerance sets")

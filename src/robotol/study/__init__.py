@@ -21,50 +21,41 @@ starter_study(robot_name) -> str
     The commented starter file ``robotol init`` writes.
 """
 
-from robotol.study.loader import StudyFile, read_study, study_from_config, study_from_text
-from robotol.study.pipeline import load_study, planned_evaluations, run_study
-from robotol.study.resolve import ResolvedStudy
-from robotol.study.result import (
-    DesignSummary,
-    DeviationSpread,
-    FactorSummary,
-    PoseSummary,
-    SNEstimate,
-    StudyAnalysis,
-    StudyResult,
-    load_results,
-    result_from_json_data,
-    result_to_json_data,
-    save_results,
-)
-from robotol.study.schema import SCHEMA_VERSION, StudyConfig
-from robotol.study.starter import starter_study
-from robotol.study.tables import Column, ResultTable, result_tables
+from __future__ import annotations
 
-__all__ = [
-    "SCHEMA_VERSION",
-    "Column",
-    "DesignSummary",
-    "DeviationSpread",
-    "FactorSummary",
-    "PoseSummary",
-    "ResolvedStudy",
-    "ResultTable",
-    "SNEstimate",
-    "StudyAnalysis",
-    "StudyConfig",
-    "StudyFile",
-    "StudyResult",
-    "load_results",
-    "load_study",
-    "planned_evaluations",
-    "read_study",
-    "result_from_json_data",
-    "result_tables",
-    "result_to_json_data",
-    "run_study",
-    "save_results",
-    "starter_study",
-    "study_from_config",
-    "study_from_text",
-]
+from robotol._lazy import lazy_attributes
+
+# Names are resolved on first use (as in ``robotol``): ``robotol validate`` and ``robotol run`` can refuse a
+# missing study file through ``robotol.study.reading`` before pydantic, numpy and the stages are imported.
+_PUBLIC = {
+    "StudyFile": "robotol.study.loader",
+    "read_study": "robotol.study.loader",
+    "study_from_config": "robotol.study.loader",
+    "study_from_text": "robotol.study.loader",
+    "load_study": "robotol.study.pipeline",
+    "planned_evaluations": "robotol.study.pipeline",
+    "run_study": "robotol.study.pipeline",
+    "ResolvedStudy": "robotol.study.resolve",
+    "DesignSummary": "robotol.study.result",
+    "DeviationSpread": "robotol.study.result",
+    "FactorSummary": "robotol.study.result",
+    "PoseSummary": "robotol.study.result",
+    "SNEstimate": "robotol.study.result",
+    "StudyAnalysis": "robotol.study.result",
+    "StudyResult": "robotol.study.result",
+    "load_results": "robotol.study.result",
+    "result_from_json_data": "robotol.study.result",
+    "result_to_json_data": "robotol.study.result",
+    "save_results": "robotol.study.result",
+    "SCHEMA_VERSION": "robotol.study.schema",
+    "StudyConfig": "robotol.study.schema",
+    "starter_study": "robotol.study.starter",
+    "Column": "robotol.study.tables",
+    "ResultTable": "robotol.study.tables",
+    "result_tables": "robotol.study.tables",
+}
+
+__all__ = sorted(_PUBLIC)
+
+
+__getattr__, __dir__ = lazy_attributes(globals(), _PUBLIC)

@@ -20,13 +20,12 @@ from typing import Any
 from pydantic import BaseModel, ValidationError
 
 from robotol.errors import StudyFileError
-from robotol.files import read_bounded
 from robotol.study.checks import check_config
 from robotol.study.locate import line_of
 from robotol.study.problems import StudyProblem, format_value, located_error
+from robotol.study.reading import read_study_bytes
 from robotol.study.schema import StudyConfig
 
-MAX_FILE_BYTES = 16 * 2**20
 _TOML_LINE = re.compile(r"\(at line (\d+), column (\d+)\)")
 _TOML_TYPE_NAMES = {
     bool: "a boolean",
@@ -93,27 +92,7 @@ def read_study(path: str | os.PathLike[str]) -> StudyFile:
     """
     file = Path(path)
     origin = str(path)
-    try:
-        if file.is_dir():
-            raise StudyFileError(f"{origin}: is a directory, expected a study file (.toml)")
-        data = read_bounded(file, MAX_FILE_BYTES)
-        if data is None:
-            raise StudyFileError(
-                f"{origin}: larger than {MAX_FILE_BYTES // 2**20} MiB, not a study file (a study file is a short TOML "
-                "text)"
-            )
-    except OSError as error:
-        reason = error.strerror or str(error)
-        raise StudyFileError(f"{origin}: cannot read the study file: {reason}") from None
-    if b"\x00" in data:
-        raise StudyFileError(f"{origin}: is a binary file, not a TOML study file")
-    try:
-        text = data.decode("utf-8")
-    except UnicodeDecodeError as error:
-        raise StudyFileError(
-            f"{origin}: is not UTF-8 text (byte {error.start}: {data[error.start : error.start + 1]!r}); "
-            "a study file is TOML in UTF-8"
-        ) from None
+    data, text = read_study_bytes(file)
     study = study_from_text(text, origin=origin, base_directory=file.resolve().parent)
     return StudyFile(
         origin=origin,
