@@ -7,6 +7,9 @@ line. Measured in the same run: ``python -c pass`` (the floor: interpreter start
 ``robotol SUB --help`` for every subcommand, and the one-line error of ``run`` and ``validate`` on a missing study
 file. Prints the median and minimum of each and its ratio to the floor (median over median). Run by hand, never
 by the tests.
+
+Bytecode is compiled as an installed package has it: the commands run with a private ``PYTHONPYCACHEPREFIX`` (even
+under ``PYTHONDONTWRITEBYTECODE``), and each runs once untimed first.
 """
 
 from __future__ import annotations
@@ -37,13 +40,14 @@ def subcommand_names() -> list[str]:
     return list(command_names())
 
 
-def seconds(command: list[str], runs: int, expected_status: int) -> list[float]:
-    """Wall time of ``runs`` fresh processes of ``command``; each must exit with ``expected_status``."""
+def seconds(command: list[str], runs: int, expected_status: int, environment: dict[str, str]) -> list[float]:
+    """Wall time of ``runs`` fresh processes of ``command`` after an untimed one; each exits ``expected_status``."""
     values = []
-    for _ in range(runs):
+    for run in range(runs + 1):
         start = time.perf_counter()
-        completed = subprocess.run(command, capture_output=True, check=False)
-        values.append(time.perf_counter() - start)
+        completed = subprocess.run(command, capture_output=True, check=False, env=environment)
+        if run:
+            values.append(time.perf_counter() - start)
         if completed.returncode != expected_status:
             raise SystemExit(
                 f"{' '.join(command)} exited {completed.returncode}, expected {expected_status}: "
@@ -62,13 +66,15 @@ def main() -> None:
     robotol = robotol_command()
     missing = str(Path(tempfile.gettempdir()) / "robotol-startup-bench-missing" / "study.toml")
     with tempfile.TemporaryDirectory(prefix="robotol-startup-bench-") as directory:
+        environment = {key: value for key, value in os.environ.items() if key != "PYTHONDONTWRITEBYTECODE"}
+        environment["PYTHONPYCACHEPREFIX"] = str(Path(directory) / "bytecode")
         cases: list[tuple[str, list[str], int]] = [("python -c pass", [sys.executable, "-c", "pass"], 0)]
         cases.append(("robotol --help", [*robotol, "--help"], 0))
         cases += [(f"robotol {name} --help", [*robotol, name, "--help"], 0) for name in subcommand_names()]
         cases.append(("robotol validate MISSING", [*robotol, "validate", missing], 2))
         out = str(Path(directory) / "out")
         cases.append(("robotol run MISSING --out DIR", [*robotol, "run", missing, "--out", out], 2))
-        results = [(label, seconds(command, arguments.runs, status)) for label, command, status in cases]
+        results = [(label, seconds(command, arguments.runs, status, environment)) for label, command, status in cases]
     floor = statistics.median(results[0][1])
     width = max(len(label) for label, _ in results)
     print(f"{'command':<{width}}  median     min  ratio to python -c pass")
