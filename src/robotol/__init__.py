@@ -43,9 +43,6 @@ _PUBLIC = {
     "taguchi_estimate": "robotol.evaluate",
     "montecarlo_estimate": "robotol.evaluate",
     "analytic_estimate": "robotol.evaluate",
-    # the paper reproduction
-    "reproduce_paper": "robotol.paper",
-    "PaperComparison": "robotol.paper",
     # analysis
     "anova": "robotol.analysis",
     "response_table": "robotol.analysis",

@@ -15,7 +15,7 @@ import math
 
 import numpy as np
 
-from robotol.analysis.anova import AnovaResult, anova
+from robotol.analysis import AnovaResult, anova
 from robotol.paper.comparison import (
     Anomaly,
     AnovaTableComparison,

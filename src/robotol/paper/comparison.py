@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from robotol.analysis.tightening import TighteningChoice
+from robotol.analysis import TighteningChoice
 from robotol.paper.printed import (
     PrintedAnovaTable,
     PrintedCaseTable,
@@ -155,7 +155,7 @@ class ChoiceComparison:
     ----------
     printed : PrintedImprovement
         The paper's choice (its ``choice`` is k, its ``equivalent_cases`` the cases it names).
-    computed : robotol.analysis.tightening.TighteningChoice
+    computed : robotol.analysis.TighteningChoice
         robotol's best case(s) for k tightened factors from its Taguchi S/N (0-based case indices).
     agrees : bool
         Whether robotol's best cases are the ones the paper names.

@@ -37,9 +37,7 @@ from robotol.paper.printed import (
     PrintedImprovement,
 )
 from robotol.paper.table4 import table4_as_published
-from robotol.study import load_study, run_study
-from robotol.study.result import StudyResult
-from robotol.study.schema import StudyConfig
+from robotol.study import StudyConfig, StudyResult, load_study, run_study
 
 STUDY_FILES: dict[str, str] = {"two_link": "two_link.toml", "rhino": "rhino.toml"}
 """The Monte Carlo seed ``robotol paper`` uses unless told otherwise. With 10,000 samples a seed moves every S/N by
