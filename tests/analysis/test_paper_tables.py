@@ -13,7 +13,7 @@ import pytest
 
 from robotol.analysis import anova, best_tightening, loosest_case, percent_improvement
 
-# PAPER-NOTES anomaly 1: the recomputed Taguchi S/N of Table 1 case 13 (printed 23.32).
+# docs/paper.md, anomaly 1: the recomputed Taguchi S/N of Table 1 case 13 (printed 23.32).
 CASE_13_RECOMPUTED = 23.51
 
 
@@ -51,7 +51,7 @@ def test_table_5_from_table_3(rhino, printed_anova):
     # With 4-decimal S/N the agreement is much closer than 1 %.
     assert result.row("theta4").ss == pytest.approx(87.8498, rel=1e-4)
     assert result.row("error").ss == pytest.approx(1.7093, rel=1e-4)
-    # PAPER-NOTES anomaly 5: the printed F 35.8194 of theta2 x theta4 is a copy of Table 2's; it is about 39.1.
+    # docs/paper.md, anomaly 5: the printed F 35.8194 of theta2 x theta4 is a copy of Table 2's; it is about 39.1.
     assert result.row("theta2xtheta4").f == pytest.approx(39.14, abs=0.01)
     assert [row.pooled for row in result.term_rows] == [False, False, True, False, True, False]
 

@@ -4,9 +4,6 @@ Each CLI case runs ``robotol.cli.main`` in-process and checks the whole contract
 stderr starting ``robotol: error:`` that names the bad value, nothing on stdout, and no file created or changed in
 the working directory. The Python API cases check that bad arguments raise a ``RobotolError`` subclass (never a
 bare numpy/scipy/Python exception). A few subprocess runs check that no traceback reaches a real terminal.
-
-Cases marked ``xfail(strict=True)`` are findings in files this suite's author may not edit (the study/report and
-paper engineers', the lead's, ``design/assignment.py``); each reason names the file and what should happen.
 """
 
 from __future__ import annotations
@@ -604,7 +601,7 @@ def test_subprocess_one_line_no_traceback(work, argv, fragment):
     assert fragment in completed.stderr
 
 
-# --- findings in files owned by others (recorded, not fixed here) -----------------------------------------------
+# Bad flags and a missing command: argparse's errors, reworded to one line.
 
 
 @pytest.mark.parametrize(

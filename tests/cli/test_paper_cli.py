@@ -1,5 +1,5 @@
-"""End to end: ``robotol paper`` reproduces the paper's tables within the tolerances of issue 4 and reports every
-anomaly of PAPER-NOTES.md; its HTML report renders in a real headless browser.
+"""End to end: ``robotol paper`` reproduces the paper's tables within the tolerances of docs/paper.md and reports every
+anomaly of docs/paper.md; its HTML report renders in a real headless browser.
 
 The command runs once for the whole module (it takes a few seconds); every test reads what it wrote.
 """

@@ -15,7 +15,7 @@ def test_table1_taguchi_column_to_printed_decimals(planar, table1):
     computed = estimate.sn[:, 0]
     printed = table1["taguchi_sn"]
     exact = np.ones(16, dtype=bool)
-    exact[[7, 11, 12]] = False  # cases 8 and 12: rounding boundary; case 13: misprint (PAPER-NOTES item 1)
+    exact[[7, 11, 12]] = False  # cases 8 and 12: rounding boundary; case 13: misprint (docs/paper.md, anomaly 1)
     np.testing.assert_array_equal(np.round(computed[exact], 2), printed[exact])
     np.testing.assert_allclose(computed[[7, 11]], printed[[7, 11]], atol=0.01)
     assert abs(computed[12] - 23.51) < 0.005  # the printed 23.32 is wrong; the paper's own MC column says 23.49

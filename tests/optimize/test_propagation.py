@@ -1,4 +1,4 @@
-"""The quadratic mean-square model equals issue 4's analytic estimator, and the brute-force optimum on planar2."""
+"""The quadratic mean-square model equals the analytic estimator, and the brute-force optimum on planar2."""
 
 import itertools
 import math

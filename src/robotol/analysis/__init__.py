@@ -1,7 +1,6 @@
 """robotol.analysis: what matters. Response tables, % improvement, the best factors to tighten, ANOVA with
 interactions, pooling and percent contribution, Lenth's method, prediction, and measured data (CSV)."""
 
-# --- response tables, improvement, ANOVA, prediction, measured data (issue 5): begin ---
 from robotol.analysis.anova import AUTO_POOLING_RULE as AUTO_POOLING_RULE
 from robotol.analysis.anova import AnovaResult as AnovaResult
 from robotol.analysis.anova import AnovaRow as AnovaRow
@@ -25,10 +24,6 @@ from robotol.analysis.terms import term_name as term_name
 from robotol.analysis.tightening import TighteningChoice as TighteningChoice
 from robotol.analysis.tightening import best_tightening as best_tightening
 
-# --- response tables, improvement, ANOVA, prediction, measured data (issue 5): end ---
-
-# --- sensitivity (optimisation engineer): begin ---
-# (exports of robotol.analysis.sensitivity go here; owned by the optimisation engineer)
 # isort: split
 from robotol.analysis.sensitivity import SOBOL_DISTRIBUTIONS as SOBOL_DISTRIBUTIONS
 from robotol.analysis.sensitivity import RankAgreement as RankAgreement
@@ -36,4 +31,3 @@ from robotol.analysis.sensitivity import SobolIndices as SobolIndices
 from robotol.analysis.sensitivity import anova_importance as anova_importance
 from robotol.analysis.sensitivity import rank_agreement as rank_agreement
 from robotol.analysis.sensitivity import sobol_indices as sobol_indices
-# --- sensitivity (optimisation engineer): end ---

@@ -1,6 +1,6 @@
 """Percent improvement of a case over a reference case, in the paper's form and as a reduction of RMS error.
 
-The paper's improvement is a ratio of decibel values, ``(SN - SN_ref) / SN_ref x 100`` (PAPER-NOTES): it depends
+The paper's improvement is a ratio of decibel values, ``(SN - SN_ref) / SN_ref x 100`` (docs/paper.md): it depends
 on the length unit (the dB scale's zero) and changes sign when ``SN_ref`` does, so it is shown for comparison
 only. The physically meaningful figure is the reduction of the RMS error ``rms = 10^(-SN/20)`` of a
 smaller-the-better S/N: ``(1 - rms / rms_ref) x 100 = (1 - 10^(-(SN - SN_ref)/20)) x 100``, independent of the unit.

@@ -1,6 +1,5 @@
 """robotol.design."""
 
-# --- orthogonal arrays (issue 3): begin ---
 from robotol.design.arrays import OrthogonalArray as OrthogonalArray
 from robotol.design.assignment import Alias as Alias
 from robotol.design.assignment import Assignment as Assignment
@@ -14,9 +13,6 @@ from robotol.design.interactions import InteractionTable as InteractionTable
 from robotol.design.interactions import interaction_columns as interaction_columns
 from robotol.design.interactions import interaction_table as interaction_table
 
-# --- orthogonal arrays (issue 3): end ---
-
-# --- tolerance experiment (issue 4): begin ---
 # isort: split
 from robotol.design.experiment import CrossedExperiment as CrossedExperiment
 from robotol.design.experiment import crossed_experiment as crossed_experiment
@@ -34,13 +30,8 @@ from robotol.design.noise import NOISE_LEVELS as NOISE_LEVELS
 from robotol.design.noise import NoisePlan as NoisePlan
 from robotol.design.noise import noise_plan as noise_plan
 
-# --- tolerance experiment (issue 4): end ---
-
-# --- placement on a given array, alias structure (resolution): begin ---
 # isort: split
 from robotol.design.resolution import Placement as Placement
 from robotol.design.resolution import describe_placement as describe_placement
 from robotol.design.resolution import duplicate_runs as duplicate_runs
 from robotol.design.resolution import place_factors as place_factors
-
-# --- placement on a given array, alias structure (resolution): end ---

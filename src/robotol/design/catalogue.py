@@ -152,11 +152,6 @@ def catalogue_names() -> tuple[str, ...]:
     return tuple(sorted(names, key=lambda name: (parse_name(name)[0], len(parse_name(name)[1]), name)))
 
 
-def short_names() -> dict[str, str]:
-    """Accepted short names and the full name each one means."""
-    return dict(_SHORT)
-
-
 def resolve_name(name: str) -> str:
     """The full catalogue name for a short or full name (spaces and case of the ``L`` are not significant)."""
     text = " ".join(str(name).split())

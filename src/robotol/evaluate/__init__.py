@@ -46,6 +46,3 @@ __all__ = [
     "taguchi_errors",
     "taguchi_estimate",
 ]
-
-# --- S/N ratios (issue 5): begin ---
-# --- S/N ratios (issue 5): end ---

@@ -1,6 +1,6 @@
 """The first-order mean-square model that allocation optimises, and the accuracy target.
 
-With independent, zero-mean deviations the first-order (Jacobian) propagation of issue 4's analytic estimator
+With independent, zero-mean deviations the first-order (Jacobian) propagation of ``robotol.evaluate.analytic_estimate``
 gives, at each pose p, a mean square error that is a quadratic form in the tolerances with no cross terms::
 
     E[y_p^2] = sum_i coefficients[p, i] * t_i^2

@@ -9,7 +9,7 @@ For independent zero-mean deviations ``delta_i = m_i t_i`` (``m_i`` a unit-free 
 largest at its pose is round-off and taken for zero. ``J_p`` is the position Jacobian
 (length unit per parameter unit), or for orientation the Jacobian of the roll-pitch-yaw angles (``"rpy"``) or of
 the small rotation vector (``"geodesic"``: the rotation angle is its norm), converted to degrees. This is the
-quantity issue 4's analytic estimator computes; here it is kept as coefficients so that a whole grid of tolerance
+quantity the analytic estimator computes; here it is kept as coefficients so that a whole grid of tolerance
 sets costs one matrix product.
 
 Public names: ``mean_square_model``.

@@ -2,7 +2,7 @@
 
 1. The first-order mean-square model of the factors at the study's poses (:func:`mean_square_model`).
 2. :func:`~robotol.optimize.allocation.allocate`: the cheapest tolerances meeting the target, the Pareto front.
-3. Monte Carlo confirmation of the chosen tolerances with issue 4's ``montecarlo_estimate`` (the study's
+3. Monte Carlo confirmation of the chosen tolerances with ``robotol.evaluate.montecarlo_estimate`` (the study's
    distribution, its own sample count and seed): the S/N aggregated over poses the same way as the target.
 4. Optionally, Sobol indices of the pose error at the chosen tolerances, and their rank agreement (Kendall tau)
    with the ANOVA of the Taguchi S/N of the study's inner x outer experiment (main effects).

@@ -1,4 +1,4 @@
-"""The paper's anomalies (PAPER-NOTES.md items 1-7), each with evidence computed from robotol's results.
+"""The paper's anomalies (docs/paper.md, anomalies 1-7), each with evidence computed from robotol's results.
 
 Every function takes the comparison pieces built by :mod:`robotol.paper.reproduce` and returns an
 :class:`~robotol.paper.comparison.Anomaly` whose numbers are computed here, from robotol's S/N values and ANOVAs

@@ -39,7 +39,7 @@ class CaseTableComparison:
     montecarlo_samples : int
         Monte Carlo samples per case.
     as_published_sn : numpy.ndarray (cases,) or None
-        Table 4 only: the paper's erroneous recomputation (PAPER-NOTES.md item 4), the explanation of its values.
+        Table 4 only: the paper's erroneous recomputation (docs/paper.md, anomaly 4), the explanation of its values.
     """
 
     printed: PrintedCaseTable
@@ -134,7 +134,7 @@ class ImprovementComparison:
         Whether ``percent`` or ``percent_at_printed_precision`` is within
         ``robotol.paper.reproduce.REPRODUCES_WITHIN`` percentage points of the printed value.
     as_published_percent : float or None
-        The same formula on the as-published recomputation of the table (Table 4 only, PAPER-NOTES item 4):
+        The same formula on the as-published recomputation of the table (Table 4 only, docs/paper.md, anomaly 4):
         where the printed percentage comes from the paper's error, this is the value that reproduces it.
     """
 
@@ -240,12 +240,12 @@ class Series:
 
 @dataclass(frozen=True)
 class Anomaly:
-    """One anomaly of the paper (PAPER-NOTES.md), with the evidence robotol computed.
+    """One anomaly of the paper (docs/paper.md), with the evidence robotol computed.
 
     Attributes
     ----------
     number : int
-        Its number in PAPER-NOTES.md (1-7).
+        Its number in docs/paper.md (1-7).
     table : str
         The table it concerns ("1" ... "6", or "text").
     title : str
@@ -303,7 +303,7 @@ class PaperComparison:
     evaluations : EvaluationComparison
         The evaluation counts.
     anomalies : tuple of Anomaly
-        The seven anomalies of PAPER-NOTES.md, in order.
+        The seven anomalies of docs/paper.md, in order.
     studies : dict of str to Any
         The study results run (``"two_link"``, ``"rhino"``), as returned by ``robotol.study.run_study``.
     study_files : dict of str to str

@@ -1,6 +1,6 @@
 """The reproduction's ``results.json``: every number of :class:`robotol.paper.comparison.PaperComparison`.
 
-The shape is the one of issue 7 (further keys are additions): ``robotol_version``, ``seed``, ``tables`` ("1", "3",
+The shape (documented in docs/paper.md): ``robotol_version``, ``seed``, ``tables`` ("1", "3",
 "4" per-case rows; "2", "5", "6" ANOVA rows), ``improvements``, ``evaluations`` and ``anomalies``. Numbers are full
 precision; NaN and infinities become ``null`` so the file is strict JSON. Table rows are in the paper's case order;
 ``tolerances`` keys are the paper's factor names, values in the table's units (cm or degrees).
