@@ -40,7 +40,7 @@ from robotol.study.tables import (
     result_tables,
     tightening_table,
 )
-from robotol.study.tightening import TightenedSet, TighteningBasis
+from robotol.study.tightening import DirectTighteningChoice, TightenedSet, TighteningBasis
 
 REPORT_FILES = ("results.json", "report.md", "report.html")
 FIGURE_DIRECTORY = "figures"
@@ -90,10 +90,10 @@ def _response_findings(result: StudyResult, analysis: StudyAnalysis) -> list[str
             which = " or ".join(", ".join(names) for names in choice.factors)
             lines.append(
                 f"Tighten {choice.tightened_count}: {which} (case {cases}): S/N {choice.sn:.3f} dB, RMS error "
-                f"{choice.rms_reduction_percent:.1f} % lower (paper's measure {choice.paper_percent:.2f} %)."
+                f"{choice.rms_reduction_percent:.1f} % lower{_paper_measure(result, choice)}."
             )
     else:
-        lines += _tightening_findings(analysis, unit)
+        lines += _tightening_findings(result, analysis, unit)
     insignificant = [
         row.source for row in analysis.anova.term_rows if row.source not in significant and "x" not in row.source
     ]
@@ -141,7 +141,14 @@ def _other_sn(basis: TighteningBasis, item: TightenedSet) -> str:
 MAX_TIGHTENING_FINDINGS = 8
 
 
-def _tightening_findings(analysis: StudyAnalysis, unit: str) -> list[str]:
+def _paper_measure(result: StudyResult, choice: DirectTighteningChoice) -> str:
+    """`` (paper's measure X %)`` when the study asks for the paper's ratio of dB values, else nothing."""
+    if result.config.analysis.improvement != "db_ratio":
+        return ""
+    return f" (paper's measure {choice.paper_percent:.2f} %)"
+
+
+def _tightening_findings(result: StudyResult, analysis: StudyAnalysis, unit: str) -> list[str]:
     basis = analysis.tightening_basis
     chooser = basis.estimators.index(basis.chosen_by)
     reference = basis.reference
@@ -167,7 +174,7 @@ def _tightening_findings(analysis: StudyAnalysis, unit: str) -> list[str]:
             detail = f"S/N {choice.sn:.3f} dB"
         lines.append(
             f"Tighten {choice.tightened_count}: {which} ({where}): {detail}, RMS error "
-            f"{choice.rms_reduction_percent:.1f} % lower than all loose (paper's measure {choice.paper_percent:.2f} %)."
+            f"{choice.rms_reduction_percent:.1f} % lower than all loose{_paper_measure(result, choice)}."
         )
     if len(analysis.tightening) > len(shown):
         lines.append(f"Tighten {len(shown) + 1} .. {len(analysis.tightening)}: see the tightening table.")
@@ -287,7 +294,8 @@ def _analysis_blocks(result: StudyResult, analysis: StudyAnalysis, figures: dict
                 f"{', '.join(analysis.anova.significant()) or 'none'}."
             )
         )
-    blocks.append(TableBlock(tightening_table(analysis, len(result.factors))))
+    db_ratio = result.config.analysis.improvement == "db_ratio"
+    blocks.append(TableBlock(tightening_table(analysis, len(result.factors), db_ratio=db_ratio)))
     prediction = analysis.prediction
     observed = prediction.observed[0]
     observed_text = f"{observed:.3f} dB observed" if np.isfinite(observed) else "no case of the design at those levels"
@@ -304,7 +312,7 @@ def _analysis_blocks(result: StudyResult, analysis: StudyAnalysis, figures: dict
             f"{prediction.predicted[0]:.3f} dB predicted, {observed_text}."
         )
     )
-    blocks.append(TableBlock(improvements_table(analysis)))
+    blocks.append(TableBlock(improvements_table(analysis, db_ratio=db_ratio)))
     return blocks
 
 

@@ -190,6 +190,7 @@ def _check_reference_case(value: Any) -> int | str | None:
 
 AnalysisEstimator = Literal["taguchi", "montecarlo", "analytic"]
 Aggregate = Literal["mean", "worst", "pooled"]
+ImprovementMeasure = Literal["rms", "db_ratio"]
 Interactions = tuple[tuple[Name, Name], ...]
 PoolTerms = tuple[Annotated[str, Field(min_length=1)], ...]
 TieTolerance = Annotated[float, Field(ge=0.0, le=10.0, allow_inf_nan=False)]
@@ -238,8 +239,11 @@ class AnalysisSection(_Section):
     ``auto_pool``: pool small terms by the rule stated in the report; ``reference_case``: the case improvements
     are measured against (1-based, or ``"loosest"``: every factor at its last, loosest tolerance);
     ``tie_tolerance_db``: tightening choices within this many dB of the best are reported as ties.
-    ``position`` / ``orientation``: optional per-response tables overriding any of these keys
-    (:class:`AnalysisOverrideSection`); :meth:`for_response` merges them.
+    ``improvement``: how the report states an improvement: ``"rms"`` (the reduction of the RMS error, always
+    shown) or ``"db_ratio"`` (also the paper's ratio of dB values, ``(SN - SN_ref) / SN_ref x 100``, which
+    depends on the length unit; docs/analysis.md). ``position`` / ``orientation``: optional per-response tables
+    overriding any of these keys but ``improvement`` (:class:`AnalysisOverrideSection`); :meth:`for_response`
+    merges them.
     """
 
     estimator: AnalysisEstimator | None = None
@@ -249,6 +253,7 @@ class AnalysisSection(_Section):
     auto_pool: bool = False
     reference_case: Any = "loosest"
     tie_tolerance_db: TieTolerance = 0.005
+    improvement: ImprovementMeasure = "rms"
     position: AnalysisOverrideSection | None = None
     orientation: AnalysisOverrideSection | None = None
 

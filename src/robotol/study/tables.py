@@ -234,31 +234,34 @@ def anova_table(analysis: StudyAnalysis) -> ResultTable:
     )
 
 
-def improvements_table(analysis: StudyAnalysis) -> ResultTable:
-    """Each case's improvement over the reference case, the paper's form and the RMS reduction."""
+def improvements_table(analysis: StudyAnalysis, *, db_ratio: bool = False) -> ResultTable:
+    """Each case's improvement over the reference case: the RMS reduction, and the paper's form if ``db_ratio``."""
     improvement = analysis.improvement
+    paper = (Column("paper improvement", "%", "percent"),) if db_ratio else ()
     columns = (
         Column("case", kind="int"),
         Column("S/N", "dB", "db"),
-        Column("paper improvement", "%", "percent"),
+        *paper,
         Column("RMS error reduction", "%", "percent"),
     )
     rows = tuple(
         (
             case + 1,
             _number(improvement.sn[case]),
-            _number(improvement.paper_percent[case]),
+            *((_number(improvement.paper_percent[case]),) if db_ratio else ()),
             _number(improvement.rms_reduction_percent[case]),
         )
         for case in range(improvement.sn.shape[0])
     )
+    rms_note = "RMS error reduction = (1 - rms / rms_ref) x 100."
     return ResultTable(
         f"improvements_{_suffix(analysis)}",
         f"Improvement over case {improvement.reference + 1}, {analysis.response} ({analysis.estimator})",
         columns,
         rows,
-        note="Paper improvement = (S/N - S/N_ref) / S/N_ref x 100 (a ratio of dB, unit dependent); "
-        "RMS error reduction = (1 - rms / rms_ref) x 100.",
+        note="Paper improvement = (S/N - S/N_ref) / S/N_ref x 100 (a ratio of dB, unit dependent); " + rms_note
+        if db_ratio
+        else rms_note,
     )
 
 
@@ -268,8 +271,12 @@ def _set_source(item: TightenedSet) -> str:
     return "direct" if item.case is None else f"direct (= case {item.case + 1})"
 
 
-def tightening_table(analysis: StudyAnalysis, factor_count: int) -> ResultTable:
-    """The all-loose reference and the best sets of k = 1, 2, ... factors tightened, one row per set (ties share k)."""
+def tightening_table(analysis: StudyAnalysis, factor_count: int, *, db_ratio: bool = False) -> ResultTable:
+    """The all-loose reference and the best sets of k = 1, 2, ... factors tightened, one row per set (ties share k).
+
+    The paper's improvement (a ratio of dB values) is a column only if ``db_ratio``.
+    """
+    paper = (Column("paper improvement", "%", "percent"),) if db_ratio else ()
     basis = analysis.tightening_basis
     if basis is None:
         # A result written before the direct evaluation existed: the cases alone.
@@ -278,7 +285,7 @@ def tightening_table(analysis: StudyAnalysis, factor_count: int) -> ResultTable:
             Column("best cases", kind="text"),
             Column("tighten", kind="text"),
             Column("S/N", "dB", "db"),
-            Column("paper improvement", "%", "percent"),
+            *paper,
             Column("RMS error reduction", "%", "percent"),
         )
         rows = tuple(
@@ -287,7 +294,7 @@ def tightening_table(analysis: StudyAnalysis, factor_count: int) -> ResultTable:
                 " or ".join(str(case + 1) for case in choice.cases),
                 " or ".join(", ".join(names) for names in choice.factors),
                 choice.sn,
-                choice.paper_percent,
+                *((choice.paper_percent,) if db_ratio else ()),
                 choice.rms_reduction_percent,
             )
             for choice in analysis.tightening
@@ -307,7 +314,7 @@ def tightening_table(analysis: StudyAnalysis, factor_count: int) -> ResultTable:
         Column(f"S/N {basis.chosen_by}", "dB", "db"),
         *(Column(f"S/N {name}", "dB", "db") for name in basis.estimators if name != basis.chosen_by),
         Column("additive model S/N", "dB", "db"),
-        Column("paper improvement", "%", "percent"),
+        *paper,
         Column("RMS error reduction", "%", "percent"),
     )
     reference_sn = basis.reference.sn[chooser]
@@ -326,7 +333,7 @@ def tightening_table(analysis: StudyAnalysis, factor_count: int) -> ResultTable:
                 value,
                 *(item.sn[index] for index, name in enumerate(basis.estimators) if name != basis.chosen_by),
                 item.predicted_sn,
-                float(improvement.paper_percent[1]),
+                *((float(improvement.paper_percent[1]),) if db_ratio else ()),
                 float(improvement.rms_reduction_percent[1]),
             )
         )
@@ -368,7 +375,8 @@ def result_tables(result: StudyResult) -> tuple[ResultTable, ...]:
     for analysis in result.analyses:
         tables.append(response_table(analysis))
         tables.append(anova_table(analysis))
-        tables.append(improvements_table(analysis))
-        tables.append(tightening_table(analysis, len(result.factors)))
+        db_ratio = result.config.analysis.improvement == "db_ratio"
+        tables.append(improvements_table(analysis, db_ratio=db_ratio))
+        tables.append(tightening_table(analysis, len(result.factors), db_ratio=db_ratio))
     tables.append(evaluations_table(result))
     return tuple(tables)
