@@ -109,7 +109,7 @@ class TaguchiEstimate(Estimate):
     outer_runs : int
         Outer runs per case.
     mean_error : ndarray (cases, poses)
-        Mean of y over the outer runs (not used by the S/N; kept for the paper's Table 4 recomputation).
+        Mean of y over the outer runs (not used by the S/N).
     """
 
     noise_array: str
