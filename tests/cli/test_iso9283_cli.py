@@ -130,10 +130,10 @@ def test_run_writes_the_iso9283_report_in_the_same_atomic_output(capsys, tmp_pat
     assert _run(capsys, "run", str(_variant(tmp_path)), "--out", str(out_directory), "--force")[0] == 0
     assert (out_directory / "iso9283" / "iso9283.html").is_file()
     # A failure while the ISO 9283 part is written leaves the previous report whole: one staging directory for both.
-    import robotol.cli.run as run_module
+    import robotol.report.iso9283_report as iso9283_report
 
     before = sorted(path.relative_to(out_directory) for path in out_directory.rglob("*"))
-    monkeypatch.setattr(run_module, "iso9283_files", lambda result: {"iso9283.json": b"{}", "iso9283.json/x": b""})
+    monkeypatch.setattr(iso9283_report, "iso9283_files", lambda result: {"iso9283.json": b"{}", "iso9283.json/x": b""})
     code, _, _ = _run(capsys, "run", str(_variant(tmp_path)), "--out", str(out_directory), "--force")
     assert code != 0
     assert sorted(path.relative_to(out_directory) for path in out_directory.rglob("*")) == before

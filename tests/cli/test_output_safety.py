@@ -108,9 +108,9 @@ def no_work(monkeypatch):
     def refuse(*arguments, **keywords):
         raise AssertionError("the work started before the output path was checked")
 
-    monkeypatch.setattr("robotol.cli.run.run_study", refuse)
-    monkeypatch.setattr("robotol.cli.paper.reproduce_paper", refuse)
-    monkeypatch.setattr("robotol.cli.init.starter_study", refuse)
+    monkeypatch.setattr("robotol.study.run_study", refuse)
+    monkeypatch.setattr("robotol.paper.reproduce.reproduce_paper", refuse)
+    monkeypatch.setattr("robotol.study.starter_study", refuse)
 
 
 def _as_unprivileged_user(monkeypatch) -> None:
@@ -265,7 +265,7 @@ def test_paper_force_refuses_a_directory_holding_its_study_files(tmp_path, monke
     _robotol_directory(shipped)
     for name in ("two_link.toml", "rhino.toml"):
         (shipped / name).write_text("# a paper study\n", encoding="utf-8")
-    monkeypatch.setattr("robotol.cli.paper.study_path", lambda study: shipped / f"{study}.toml")
+    monkeypatch.setattr("robotol.paper.reproduce.study_path", lambda study: shipped / f"{study}.toml")
     monkeypatch.chdir(tmp_path)
     before = _snapshot(tmp_path)
     _one_line_error(capsys, ["paper", "--out", "studies", "--force"], "holds the paper's study file")
@@ -452,7 +452,7 @@ def test_a_signal_keeps_the_old_report_of_force(tmp_path):
 
 def test_signal_handlers_are_installed_for_the_write_only(work, monkeypatch, capsys):
     seen = {}
-    from robotol.cli import run as run_module
+    import robotol.study as run_module
 
     real_run_study = run_module.run_study
 

@@ -6,8 +6,8 @@ import re
 import numpy as np
 import pytest
 
+from robotol.paper.report import _anova_table, _case_table, _evidence_table, _series_table, paper_findings
 from robotol.paper.reproduce import reproduce_paper
-from robotol.report.paper_report import _anova_table, _case_table, _evidence_table, _series_table, paper_findings
 
 
 @pytest.fixture(scope="module")
@@ -122,8 +122,8 @@ def test_series_columns_use_one_format_and_printed_columns_the_papers_decimals(c
 
 
 def test_table4_is_split_to_fit_the_page_in_markdown_and_html(comparison):
+    from robotol.paper.report import MAX_PAGE_COLUMNS, paper_document
     from robotol.report.document import TableBlock, render_html, render_markdown
-    from robotol.report.paper_report import MAX_PAGE_COLUMNS, paper_document
 
     document = paper_document(comparison, figures=())
     tables = [block.table for block in document.blocks if isinstance(block, TableBlock)]

@@ -15,25 +15,16 @@ from __future__ import annotations
 
 import argparse
 import math
+from typing import TYPE_CHECKING
 
-import numpy as np
-
-from robotol.analysis import (
-    anova,
-    measured_sn,
-    parse_term,
-    predict,
-    read_measurements,
-    response_table,
-)
 from robotol.cli._arguments import number
 from robotol.cli._output import add_format_option, print_json
-from robotol.design import full_factorial, get_array
-from robotol.design.resolution import describe_placement
 from robotol.errors import DesignError
-from robotol.evaluate.sn import SN_KINDS
 from robotol.files import parse_integer
-from robotol.report.analysis_text import analysis_text
+from robotol.options import SN_KINDS
+
+if TYPE_CHECKING:
+    import numpy as np
 
 FULL_FACTORIAL_NAMES = ("full-factorial", "full")
 
@@ -92,6 +83,8 @@ def _integers(text: str, what: str) -> list[int]:
 
 
 def _level_table(arguments: argparse.Namespace, factors: list[str]) -> tuple[str, np.ndarray, list[int] | None]:
+    from robotol.design import full_factorial, get_array
+
     if arguments.array.lower() in FULL_FACTORIAL_NAMES:
         if arguments.columns:
             raise DesignError("--columns does not apply to --array full-factorial (one column per factor)")
@@ -118,6 +111,10 @@ def _aliases(arguments: argparse.Namespace, factors: list[str], columns: list[in
     """The effects that share columns with unrequested two-factor interactions (None for a full factorial)."""
     if columns is None:
         return None
+    from robotol.analysis import parse_term
+    from robotol.design import get_array
+    from robotol.design.resolution import describe_placement
+
     pairs = []
     for item in _split(arguments.interactions):
         term = parse_term(item, factors)
@@ -132,6 +129,11 @@ def _number(value: float) -> float | None:
 
 
 def _run(arguments: argparse.Namespace) -> int:
+    import numpy as np
+
+    from robotol.analysis import anova, measured_sn, predict, read_measurements, response_table
+    from robotol.report.analysis_text import analysis_text
+
     factors = _split([arguments.factors])
     if not factors:
         raise DesignError("--factors is empty; give the factor names, comma-separated")

@@ -8,8 +8,6 @@ from pathlib import Path
 
 from robotol.atomic import check_output_file, write_text_atomic
 from robotol.errors import OutputError
-from robotol.study import starter_study
-from robotol.study.starter import report_directory_name
 
 STARTER_MARKER = "# A robotol study file"
 """How every starter file begins: ``--force`` overwrites only a file that begins so (one ``init`` wrote)."""
@@ -60,6 +58,9 @@ def _study_path(out: str, robot: str, *, force: bool) -> Path:
 
 def init_command(arguments: argparse.Namespace) -> int:
     """Write the starter file; refuse to overwrite unless ``--force`` (and then only a file ``init`` wrote)."""
+    from robotol.study import starter_study
+    from robotol.study.starter import report_directory_name
+
     target = _study_path(arguments.out, arguments.robot, force=arguments.force)
     text = starter_study(arguments.robot, file_name=target.name)
     write_text_atomic(target, text)

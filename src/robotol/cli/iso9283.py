@@ -17,10 +17,7 @@ from pathlib import Path
 from robotol.atomic import check_output_directory
 from robotol.cli._output import add_format_option, print_json
 from robotol.cli.run import study_inputs
-from robotol.report import progress_for
-from robotol.report.iso9283_report import iso9283_files, iso9283_json_data, iso9283_text, write_files
-from robotol.study import read_study
-from robotol.study.iso9283 import run_iso9283
+from robotol.study.reading import read_study_bytes
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -43,6 +40,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def _run(arguments: argparse.Namespace) -> int:
     out = None if arguments.out is None else Path(arguments.out)
+    # A missing or unreadable study file is refused before the pipeline's imports.
+    read_study_bytes(arguments.study)
+    from robotol.report import progress_for
+    from robotol.report.iso9283_report import iso9283_files, iso9283_json_data, iso9283_text, write_files
+    from robotol.study import read_study
+    from robotol.study.iso9283 import run_iso9283
+
     # The study is read first: its inputs are what --out must not hold; --out is checked before the run.
     study = read_study(arguments.study)
     if out is not None:

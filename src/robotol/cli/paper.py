@@ -13,13 +13,12 @@ import sys
 
 from robotol.atomic import atomic_directory, check_output_directory
 from robotol.cli._output import add_format_option, print_json
-from robotol.paper.reproduce import DEFAULT_SEED, STUDY_FILES, reproduce_paper, study_path
-from robotol.report.paper_json import paper_results
-from robotol.report.paper_report import paper_summary_text, write_paper_files
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``paper`` subcommand."""
+    from robotol.paper import DEFAULT_SEED
+
     parser = subparsers.add_parser(
         "paper",
         help="reproduce the paper's tables and write the comparison report",
@@ -47,6 +46,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def run(arguments: argparse.Namespace) -> int:
     """Run the reproduction and write the report; print a summary (text) or results.json (json)."""
+    from robotol.paper.report import paper_summary_text, write_paper_files
+    from robotol.paper.reproduce import STUDY_FILES, reproduce_paper, study_path
+    from robotol.paper.results_json import paper_results
+
     # Every refusal of --out comes before any computation (docs/output-safety.md); the shipped study files are the
     # inputs it must not hold.
     inputs = [("the paper's study file", study_path(study)) for study in STUDY_FILES]

@@ -4,14 +4,15 @@ from __future__ import annotations
 
 import argparse
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from robotol.atomic import InputFile, check_output_directory
 from robotol.cli._arguments import seed
 from robotol.cli._output import add_format_option, print_json
-from robotol.report import findings, progress_for, write_study_report
-from robotol.report.iso9283_report import iso9283_files, iso9283_json_data, iso9283_sentence
-from robotol.study import StudyFile, read_study, result_to_json_data, run_study
-from robotol.study.iso9283 import run_iso9283
+from robotol.study.reading import read_study_bytes
+
+if TYPE_CHECKING:
+    from robotol.study import StudyFile
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -60,6 +61,13 @@ def study_inputs(study: StudyFile) -> list[InputFile]:
 def run_command(arguments: argparse.Namespace) -> int:
     """Run the study; print a short summary (text) or the results JSON; return the exit code."""
     out = Path(arguments.out)
+    # A missing or unreadable study file is refused before the pipeline's imports (about a second).
+    read_study_bytes(arguments.study)
+    from robotol.report import findings, progress_for, write_study_report
+    from robotol.report.iso9283_report import iso9283_files, iso9283_json_data, iso9283_sentence
+    from robotol.study import read_study, result_to_json_data, run_study
+    from robotol.study.iso9283 import run_iso9283
+
     # The study is read first: its inputs are what --out must not hold. An output directory that cannot or must
     # not be written is refused before the (possibly long) run, not after it.
     study = read_study(arguments.study)

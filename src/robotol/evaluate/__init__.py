@@ -16,8 +16,6 @@ Estimate, TaguchiEstimate, MonteCarloEstimate, AnalyticEstimate
     Typed results (see robotol.evaluate.results).
 DISTRIBUTIONS, second_moment
     Deviation distributions and their second moments.
-as_published_sn, table4_as_published
-    The paper's incorrect Table 4 recomputed (explains the printed values; not an S/N).
 JointNoise, joint_noise, iso9283_units, iso9283_population, population_statistics, Iso9283Units, Iso9283Statistics
     ISO 9283 pose accuracy (AP) and repeatability (RP) of simulated robots with per-cycle joint noise.
 
@@ -36,7 +34,6 @@ from robotol.evaluate.iso9283 import (
     population_statistics,
 )
 from robotol.evaluate.montecarlo import montecarlo_estimate
-from robotol.evaluate.paper_table4 import as_published_sn, table4_as_published
 from robotol.evaluate.poses import NominalPoses, cartesian_poses, joint_poses
 from robotol.evaluate.responses import ORIENTATION_METRICS, RESPONSE_KINDS, response_errors
 from robotol.evaluate.results import AnalyticEstimate, Estimate, MonteCarloEstimate, TaguchiEstimate
@@ -55,7 +52,6 @@ __all__ = [
     "NominalPoses",
     "TaguchiEstimate",
     "analytic_estimate",
-    "as_published_sn",
     "cartesian_poses",
     "iso9283_population",
     "iso9283_units",
@@ -65,10 +61,6 @@ __all__ = [
     "population_statistics",
     "response_errors",
     "second_moment",
-    "table4_as_published",
     "taguchi_errors",
     "taguchi_estimate",
 ]
-
-# --- S/N ratios (issue 5): begin ---
-# --- S/N ratios (issue 5): end ---

@@ -18,6 +18,7 @@ TerminalProgress, progress_for
 """
 
 from robotol.report.document import (
+    Block,
     Bullets,
     Document,
     FigureBlock,
@@ -27,13 +28,14 @@ from robotol.report.document import (
     render_html,
     render_markdown,
 )
-from robotol.report.figures import Figure, png_bytes, study_figures
+from robotol.report.figures import Figure, new_figure, png_bytes, study_figures
 from robotol.report.format import csv_cell, format_cell, format_number
 from robotol.report.progress import TerminalProgress, progress_for
 from robotol.report.study_report import findings, study_document, write_study_report
 from robotol.report.tables import csv_text, html_table, markdown_table
 
 __all__ = [
+    "Block",
     "Bullets",
     "Document",
     "Figure",
@@ -49,6 +51,7 @@ __all__ = [
     "format_number",
     "html_table",
     "markdown_table",
+    "new_figure",
     "png_bytes",
     "progress_for",
     "render_html",
