@@ -185,11 +185,17 @@ def _distribution_spread(distribution: str, k: float) -> DeviationSpread:
 
 
 def _analytic_distribution(config: StudyConfig) -> tuple[str, float]:
-    """The analytic estimator's deviations: its own settings, else the Monte Carlo ones, else normal k = 1."""
+    """The analytic estimator's deviations: its own settings, else the Monte Carlo ones, else normal k = 1.
+
+    The tightening search screens sets analytically even when the study has no ``[estimators.analytic]``; the
+    fallbacks then apply (a common scale of every deviation does not change how the screen ranks sets).
+    """
     analytic = config.estimators.analytic
     montecarlo = config.estimators.montecarlo
-    distribution = analytic.distribution or (montecarlo.distribution if montecarlo is not None else "normal")
-    k = analytic.k if analytic.k is not None else (montecarlo.k if montecarlo is not None else 1.0)
+    own_distribution = analytic.distribution if analytic is not None else None
+    own_k = analytic.k if analytic is not None else None
+    distribution = own_distribution or (montecarlo.distribution if montecarlo is not None else "normal")
+    k = own_k if own_k is not None else (montecarlo.k if montecarlo is not None else 1.0)
     return distribution, k
 
 
