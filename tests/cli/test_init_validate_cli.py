@@ -11,7 +11,8 @@ import pytest
 from robotol.cli import main
 from robotol.kinematics import builtin_robot_names
 
-MALFORMED = Path(__file__).resolve().parents[1] / "data" / "malformed"
+ROOT = Path(__file__).resolve().parents[2]
+MALFORMED = ROOT / "tests" / "data" / "malformed"
 
 
 def _expected():
@@ -121,6 +122,31 @@ def test_init_for_every_builtin_robot_validates(robot, tmp_path, capsys):
     summary = json.loads(capsys.readouterr().out)
     assert summary["valid"] is True and summary["robot"] == robot
     assert summary["cases"] == 16
+
+
+@pytest.mark.parametrize(
+    ("robot_argument", "out", "expected"),
+    [
+        ("my_arm.toml", "study.toml", "my_arm.toml"),
+        ("arms/my_arm.toml", "studies/study.toml", "../arms/my_arm.toml"),
+    ],
+)
+def test_init_with_a_robot_file_names_the_file(robot_argument, out, expected, tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    robot_file = tmp_path / robot_argument
+    robot_file.parent.mkdir(parents=True, exist_ok=True)
+    robot_file.write_text((ROOT / "src" / "robotol" / "kinematics" / "robots" / "ur5.toml").read_text("utf-8"), "utf-8")
+    (tmp_path / out).parent.mkdir(parents=True, exist_ok=True)
+    assert main(["init", "--robot", robot_argument, "--out", out]) == 0
+    text = (tmp_path / out).read_text(encoding="utf-8")
+    assert f'file = "{expected}"' in text
+    assert "\nbuiltin =" not in text
+    capsys.readouterr()
+    # The starter validates from any working directory: the path is relative to the study file.
+    monkeypatch.chdir(tmp_path.parent)
+    assert main(["validate", str(tmp_path / out), "--format", "json"]) == 0
+    summary = json.loads(capsys.readouterr().out)
+    assert summary["valid"] is True and summary["cases"] == 16
 
 
 def test_init_unknown_robot(tmp_path, capsys):

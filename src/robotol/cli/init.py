@@ -57,7 +57,7 @@ def init_command(arguments: argparse.Namespace) -> int:
     target = _study_path(arguments.out)
     if target.exists() and not arguments.force:
         raise OutputError(f"{target}: already exists (use --force to overwrite it)")
-    text = starter_study(arguments.robot, file_name=target.name)
+    text = starter_study(arguments.robot, file_name=target.name, study_directory=target.parent)
     write_text_atomic(target, text)
     print(f"wrote {target} (robot {arguments.robot}); next: robotol validate {target}, then")
     print(f"  robotol run {target} --out {report_directory_name(target.name)}")

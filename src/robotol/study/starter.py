@@ -1,14 +1,16 @@
 """The commented starter study that ``robotol init`` writes: valid, runnable, and a tour of the schema.
 
-Public names: ``starter_study(robot_name="planar2", *, file_name="study.toml") -> str``,
+Public names: ``starter_study(robot_name="planar2", *, file_name="study.toml", study_directory=None) -> str``,
 ``report_directory_name(file_name) -> str``.
 """
 
 from __future__ import annotations
 
-from pathlib import PurePath
+import json
+import os
+from pathlib import Path, PurePath
 
-from robotol.kinematics import load_robot
+from robotol.kinematics import builtin_robot_names, load_robot
 
 _HEADER = """\
 # A robotol study file (schema_version 1). Run it with:  robotol run {file} --out {report}
@@ -22,8 +24,7 @@ name = "{name}"
 description = "Which joint tolerances of the {robot} matter for its position accuracy?"
 
 [robot]
-builtin = "{robot}"            # a built-in robot (robotol robots list); or file = "my_arm.toml" (relative to
-                               # this file); or an inline robot table: [robot.inline] with the robot-file keys
+{robot_line}
 
 # Nominal poses: joint values (degrees for revolute joints, {unit} for prismatic ones), or a Cartesian target
 # solved by inverse kinematics: position = [x, y, z] ({unit}) with optional rpy_deg = [roll, pitch, yaw].
@@ -92,23 +93,59 @@ def report_directory_name(file_name: str) -> str:
     return f"{PurePath(file_name).stem}-report"
 
 
-def starter_study(robot_name: str = "planar2", *, file_name: str = "study.toml") -> str:
-    """A commented study file for the built-in robot ``robot_name`` that validates and runs.
+def _robot_line(robot_name: str, study_directory: str | os.PathLike[str] | None) -> str:
+    """The ``[robot]`` key: ``builtin = NAME``, or ``file = PATH`` relative to the study file's directory."""
+    if robot_name in builtin_robot_names():
+        return (
+            f'builtin = "{robot_name}"            # a built-in robot (robotol robots list); or file = "my_arm.toml"\n'
+            "                               # (relative to this file); or [robot.inline] with the robot-file keys"
+        )
+    robot_file = Path(robot_name).absolute()
+    directory = Path(study_directory if study_directory is not None else ".").absolute()
+    try:
+        shown = Path(os.path.relpath(robot_file, directory)).as_posix()
+    except ValueError:
+        # Another drive (Windows): no relative path exists.
+        shown = robot_file.as_posix()
+    # A JSON string is a valid TOML basic string (same escapes for quotes, backslashes and control characters).
+    return (
+        f"file = {json.dumps(shown, ensure_ascii=False)}   # the robot file, relative to this study file; or\n"
+        '# builtin = "planar2" (robotol robots list), or [robot.inline] with the robot-file keys'
+    )
+
+
+def starter_study(
+    robot_name: str = "planar2",
+    *,
+    file_name: str = "study.toml",
+    study_directory: str | os.PathLike[str] | None = None,
+) -> str:
+    """A commented study file for the robot ``robot_name`` (built-in name or robot file) that validates and runs.
 
     It has two poses, a factor per joint (angle tolerances 0.05 / 0.10 deg, prismatic ones in the length unit)
     plus the link lengths of arms with up to three joints, the full factorial for up to four factors and L16
     otherwise, and all three estimators.
 
+    A robot file is named by ``file = ...`` relative to ``study_directory``, the directory the study file goes to
+    (default: the working directory), so the starter finds the same file wherever it is run from.
+
     Raises
     ------
     UnknownNameError
-        If ``robot_name`` is not a built-in robot.
+        If ``robot_name`` is neither a built-in robot nor a path to a robot file.
+    RobotFileError
+        If the robot file cannot be read or is invalid.
     """
     robot = load_robot(robot_name)
     unit = robot.length_unit
     name = f"{robot.name}-tolerances"
     text = _HEADER.format(
-        file=file_name, report=report_directory_name(file_name), name=name, robot=robot.name, unit=unit
+        file=file_name,
+        report=report_directory_name(file_name),
+        name=name,
+        robot=robot.name,
+        unit=unit,
+        robot_line=_robot_line(robot_name, study_directory),
     )
     limits = robot.joint_limits
     first, second = [], []
