@@ -3,9 +3,12 @@
 from __future__ import annotations
 
 import argparse
+import math
 
 from robotol.cli._output import add_format_option, print_json
+from robotol.report.metric_text import rpy_warning_lines
 from robotol.study import load_study, planned_evaluations
+from robotol.study.rpy_check import inflated_rpy_poses
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -38,6 +41,18 @@ def validate_command(arguments: argparse.Namespace) -> int:
         "estimators": list(resolved.estimators),
         "planned_evaluations": planned_evaluations(resolved),
     }
+    # Poses where the "rpy" orientation metric overstates the error (near pitch = +-90 deg).
+    flagged = inflated_rpy_poses(resolved.poses.names, resolved.nominal_rpy_deg, resolved.rpy_inflation)
+    if resolved.rpy_inflation is not None:
+        summary["rpy_warnings"] = [
+            {
+                "pose": item.pose,
+                "pitch_deg": item.pitch_deg,
+                "margin_deg": item.margin_deg,
+                "inflation": item.inflation if math.isfinite(item.inflation) else None,
+            }
+            for item in flagged
+        ]
     if arguments.format == "json":
         print_json(summary)
         return 0
@@ -47,4 +62,6 @@ def validate_command(arguments: argparse.Namespace) -> int:
         f"({resolved.inner.array.name} x {resolved.noise.array.name}), responses {', '.join(resolved.responses)}, "
         f"estimators {', '.join(resolved.estimators)}, {planned_evaluations(resolved)} evaluations planned"
     )
+    for line in rpy_warning_lines(flagged):
+        print(f"warning: {line}")
     return 0

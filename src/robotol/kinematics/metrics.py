@@ -71,3 +71,33 @@ def rotation_angle(R_nominal: np.ndarray, R: np.ndarray) -> np.ndarray:
     sine = np.linalg.norm(relative - np.swapaxes(relative, -1, -2), axis=(-2, -1)) / (2.0 * np.sqrt(2.0))
     cosine = (np.trace(relative, axis1=-2, axis2=-1) - 1.0) / 2.0
     return np.arctan2(sine, cosine)
+
+
+def rpy_pitch_margin_deg(R: np.ndarray) -> np.ndarray:
+    """Distance (degrees, in [0, 90]) of the RPY pitch of ``R`` (..., 3, 3) from +-90 deg, where roll and yaw lose
+    their meaning (gimbal lock) and :func:`rpy_error_deg` inflates a small rotation; shape (...)."""
+    return 90.0 - np.degrees(np.abs(rpy_angles(R)[..., 1]))
+
+
+def rpy_inflation(R_nominal: np.ndarray, R: np.ndarray) -> np.ndarray:
+    """How much :func:`rpy_error_deg` overstates the rotation: RMS RPY distance over RMS geodesic angle.
+
+    Parameters
+    ----------
+    R_nominal : array_like, shape (P, 3, 3)
+        Nominal rotations.
+    R : array_like, shape (S, P, 3, 3)
+        S perturbed rotations of each nominal one (e.g. the runs of a noise array).
+
+    Returns
+    -------
+    numpy.ndarray, shape (P,)
+        The ratio (1 away from the singularity, for small errors; large near pitch = +-90 deg); NaN where no
+        sample rotates at all.
+    """
+    rpy = rpy_error_deg(R_nominal, R)
+    angle = np.degrees(rotation_angle(R_nominal, R))
+    numerator = np.sqrt(np.mean(np.square(rpy), axis=0))
+    denominator = np.sqrt(np.mean(np.square(angle), axis=0))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(denominator > 0.0, numerator / np.where(denominator > 0.0, denominator, 1.0), np.nan)

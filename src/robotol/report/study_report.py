@@ -27,8 +27,10 @@ from robotol.report.document import (
 )
 from robotol.report.figures import Figure, study_figures
 from robotol.report.format import format_number
+from robotol.report.metric_text import rpy_warning_lines
 from robotol.report.tables import csv_text
 from robotol.study.result import DeviationSpread, SNEstimate, StudyAnalysis, StudyResult, result_json_text
+from robotol.study.rpy_check import inflated_rpy_poses
 from robotol.study.tables import (
     anova_table,
     cases_table,
@@ -223,9 +225,14 @@ def _comparison(response: str, other: SNEstimate, primary: SNEstimate) -> str:
     )
 
 
+def _rpy_warnings(result: StudyResult) -> list[str]:
+    poses = result.poses
+    return rpy_warning_lines(inflated_rpy_poses(poses.names, poses.rpy_deg, poses.rpy_inflation))
+
+
 def findings(result: StudyResult) -> tuple[str, ...]:
     """The headline findings, one sentence each, from the primary estimator's analyses."""
-    lines = []
+    lines = _rpy_warnings(result)
     for response in result.responses:
         lines += _response_findings(result, result.analysis(response))
     lines += design_findings(result)

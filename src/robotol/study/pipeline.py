@@ -21,7 +21,6 @@ from robotol.evaluate.analytic import analytic_estimate
 from robotol.evaluate.distributions import second_moment
 from robotol.evaluate.montecarlo import montecarlo_estimate
 from robotol.evaluate.taguchi import taguchi_estimate
-from robotol.kinematics import rpy_angles
 from robotol.study.loader import StudyFile, read_study, study_from_config
 from robotol.study.resolve import ResolvedStudy, resolve_study
 from robotol.study.result import (
@@ -288,7 +287,8 @@ def _summaries(resolved: ResolvedStudy) -> tuple[tuple[FactorSummary, ...], Pose
         sources=resolved.pose_sources,
         joints=joints,
         position=np.array(resolved.poses.position),
-        rpy_deg=np.degrees(rpy_angles(np.asarray(resolved.poses.rotation))),
+        rpy_deg=resolved.nominal_rpy_deg,
+        rpy_inflation=resolved.rpy_inflation,
     )
     tolerances = np.array(resolved.inner.tolerances, dtype=float)
     for column, factor in enumerate(resolved.factors):

@@ -29,10 +29,11 @@ from robotol.errors import RobotolError, StudyFileError
 from robotol.evaluate.poses import NominalPoses, joint_poses
 from robotol.kinematics import Robot, load_robot, robot_from_mapping
 from robotol.kinematics.inverse import inverse_kinematics, length_scale
-from robotol.kinematics.metrics import rotation_from_rpy
+from robotol.kinematics.metrics import rotation_from_rpy, rpy_angles
 from robotol.study.checks import AUTO, FULL_FACTORIAL, RESPONSES_OF_MEASURE, factor_names, parameter_kind
 from robotol.study.loader import StudyFile
 from robotol.study.problems import format_value
+from robotol.study.rpy_check import rpy_inflation_of_poses
 from robotol.study.schema import AnalysisSection
 
 MAX_ROBOT_LENGTH = 1e100
@@ -98,6 +99,9 @@ class ResolvedStudy:
         One per response, in the order of ``responses``: the settings each response is analysed with.
     inner_placement : Placement or None
         The inner design's alias structure and repeated runs (:func:`inner_placement`).
+    rpy_inflation : ndarray (P,) or None
+        When orientation is measured with ``"rpy"``: how much that metric overstates the rotation at each pose
+        (:func:`robotol.study.rpy_check.rpy_inflation_of_poses`); None otherwise.
     """
 
     study: StudyFile
@@ -114,11 +118,17 @@ class ResolvedStudy:
     interactions: tuple[tuple[str, str], ...]
     analysis_plans: tuple[AnalysisPlan, ...] = ()
     inner_placement: Placement | None = None
+    rpy_inflation: np.ndarray | None = None
 
     @property
     def factor_names(self) -> tuple[str, ...]:
         """Display names of the factors."""
         return tuple(factor.name for factor in self.factors)
+
+    @property
+    def nominal_rpy_deg(self) -> np.ndarray:
+        """Nominal roll, pitch, yaw (phi, Gamma, psi of Rz Ry Rx) of the poses, degrees, (P, 3)."""
+        return np.degrees(rpy_angles(np.asarray(self.poses.rotation)))
 
     def analysis_plan(self, response: str) -> AnalysisPlan:
         """The :class:`AnalysisPlan` of ``response``; raises :class:`RobotolError` listing the studied responses."""
@@ -163,6 +173,11 @@ def resolve_study(study: StudyFile) -> ResolvedStudy:
         interactions=interactions,
         analysis_plans=plans,
         inner_placement=inner_placement(study, inner),
+        rpy_inflation=(
+            rpy_inflation_of_poses(robot, poses, factors, noise)
+            if "orientation" in responses and config.responses.orientation_metric == "rpy"
+            else None
+        ),
     )
 
 

@@ -77,6 +77,9 @@ class PoseSummary:
         Nominal end-effector position, length unit.
     rpy_deg : ndarray (P, 3)
         Nominal roll, pitch, yaw (phi, Gamma, psi of Rz Ry Rx), degrees.
+    rpy_inflation : ndarray (P,) or None
+        With the ``"rpy"`` orientation metric: RMS RPY distance over RMS rotation angle at the loosest tolerances
+        (1 far from pitch = +-90 deg; large near it); None otherwise.
     """
 
     names: tuple[str, ...]
@@ -84,6 +87,7 @@ class PoseSummary:
     joints: np.ndarray
     position: np.ndarray
     rpy_deg: np.ndarray
+    rpy_inflation: np.ndarray | None = None
 
 
 @dataclass(frozen=True, eq=False)

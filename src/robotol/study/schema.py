@@ -129,13 +129,14 @@ class ResponsesSection(_Section):
     """``[responses]``: which pose error is measured, and the S/N type.
 
     ``measure``: position error (length unit), orientation error (degrees) or both. ``orientation_metric``:
-    ``"rpy"`` (the paper: root sum of squares of the roll-pitch-yaw differences) or ``"geodesic"`` (the angle of
-    the rotation from nominal to actual). ``sn``: the S/N ratio of the per-case errors; a pose error is
-    smaller-the-better, the only S/N that all three estimators compute.
+    ``"geodesic"`` (the default: the angle of the rotation from nominal to actual) or ``"rpy"`` (the paper: root
+    sum of squares of the roll-pitch-yaw differences, which overstates the error near pitch = +-90 deg). ``sn``:
+    the S/N ratio of the per-case errors; a pose error is smaller-the-better, the only S/N that all three
+    estimators compute.
     """
 
     measure: Literal["position", "orientation", "both"] = "position"
-    orientation_metric: Literal["rpy", "geodesic"] = "rpy"
+    orientation_metric: Literal["rpy", "geodesic"] = "geodesic"
     sn: Literal["smaller"] = "smaller"
 
 

@@ -49,7 +49,8 @@ levels = 2          # 2: nominal -/+ tolerance (the paper), 3: -t, 0, +t
 
 [responses]
 measure = "position"        # "position" ({unit}), "orientation" (deg) or "both"
-orientation_metric = "rpy"  # "rpy" (the paper's roll-pitch-yaw differences) or "geodesic"
+orientation_metric = "geodesic"  # the rotation angle, or "rpy" (the paper's roll-pitch-yaw differences,
+                                 # which overstate the error near pitch = +-90 deg)
 sn = "smaller"              # smaller-the-better: S/N = -10 log10(mean y^2), dB
 
 # Each estimator table present is run; remove one to skip it.
