@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -419,14 +420,32 @@ def _interaction_pairs(study: StudyFile, factors: tuple[ToleranceFactor, ...]) -
 
 
 def inner_placement(study: StudyFile, inner: InnerDesign) -> Placement:
-    """The alias structure and repeated runs of the study's inner design, with how its columns were chosen."""
+    """The alias structure and repeated runs of the study's inner design, with how its columns were chosen.
+
+    A full factorial has no aliases and no repeated runs by construction: describing them would cost time and
+    memory growing with 4^F (minutes and gigabytes at 18 factors) to find nothing, so it is not described.
+    The catalogue's orthogonal arrays (at most 81 runs) keep the description small.
+    """
     section = study.config.design.inner
+    if section.array == FULL_FACTORIAL:
+        pairs = tuple(_interaction_pairs(study, inner.factors))
+        return Placement(
+            array=inner.array,
+            columns=tuple(int(column) for column in inner.columns),
+            interactions=pairs,
+            interaction_columns=tuple(() for _ in pairs),
+            aliases=(),
+            main_effect_aliasings=0,
+            interaction_aliasings=0,
+            resolution=None,
+            resolution_exact=True,
+            duplicate_runs=0,
+            method="full-factorial",
+        )
     placement = describe_placement(
         inner.array, inner.columns, _interaction_pairs(study, inner.factors), names=inner.factor_names
     )
-    if section.array == FULL_FACTORIAL:
-        method = "full-factorial"
-    elif section.array == AUTO:
+    if section.array == AUTO:
         method = "smallest"
     elif section.columns is not None:
         method = "given"
@@ -512,6 +531,39 @@ def _dry_run_analysis(
     names = factor_names(study.config)
     placeholder = np.arange(inner.cases, dtype=float) ** 1.5
     design_pairs = [list(pair) for pair in study.config.design.inner.interactions]
+    full_factorial = study.config.design.inner.array == FULL_FACTORIAL
+    # A full factorial fits every main effect and two-factor interaction: only the pooling can fail there, and
+    # each placeholder ANOVA of a large one costs seconds.
+    if not full_factorial:
+        _check_fits(study, inner, names, placeholder, design_pairs, settings, response)
+    if not settings.pool:
+        return
+    pool_path = analysis.source_of(response, "pool")
+    model = [list(pair) for pair in interactions]
+    try:
+        anova(inner.levels, placeholder, names, model, pool=list(settings.pool))
+    except RobotolError as combined:
+        # Name the one term that cannot be pooled, if one alone cannot; else the combination.
+        for index, term in enumerate(settings.pool):
+            try:
+                anova(inner.levels, placeholder, names, model, pool=[term])
+            except RobotolError as error:
+                raise study.error((*pool_path, index), str(error)) from None
+        # Each term can be pooled on its own and yet not all together (pooling every term leaves nothing to test).
+        raise study.error(pool_path, f"got {format_value(list(settings.pool))}; {combined}") from None
+
+
+def _check_fits(
+    study: StudyFile,
+    inner: InnerDesign,
+    names: Sequence[str],
+    placeholder: np.ndarray,
+    design_pairs: list[list[str]],
+    settings: AnalysisSection,
+    response: str,
+) -> None:
+    """The design's and the analysis' interactions can be fitted on ``inner``; else a located error."""
+    analysis = study.config.analysis
     try:
         anova(inner.levels, placeholder, names, design_pairs, pool=[], auto_pool=False)
     except RobotolError as error:
@@ -536,17 +588,6 @@ def _dry_run_analysis(
                 "[analysis] interactions do not change the design: list it in design.inner.interactions, "
                 "whose columns are kept free of the main effects",
             ) from None
-    pool_path = analysis.source_of(response, "pool")
-    for index, term in enumerate(settings.pool):
-        try:
-            anova(inner.levels, placeholder, names, [list(pair) for pair in interactions], pool=[term])
-        except RobotolError as error:
-            raise study.error((*pool_path, index), str(error)) from None
-    # Each term can be pooled on its own and yet not all together (pooling every term leaves nothing to test).
-    try:
-        anova(inner.levels, placeholder, names, [list(pair) for pair in interactions], pool=list(settings.pool))
-    except RobotolError as error:
-        raise study.error(pool_path, f"got {format_value(list(settings.pool))}; {error}") from None
 
 
 def _check_optimize(study: StudyFile, factors: tuple[ToleranceFactor, ...]) -> None:
