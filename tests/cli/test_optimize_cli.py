@@ -160,3 +160,22 @@ def test_rhino_position_study_ranks_theta4_first_and_widens_theta5(capsys, tmp_p
     assert data["ranking"]["anova_rank"]["theta5"] == 5 and data["ranking"]["sobol_rank"]["theta5"] == 5
     assert data["tolerances"]["theta5"] == pytest.approx(0.2) and "theta5" in data["widenable"]
     assert data["widening_limits"]["theta5"] is None  # no limit (JSON null for infinity)
+
+
+def test_pooled_aggregate_says_pooled_everywhere(capsys, tmp_path):
+    study = _variant(tmp_path, **{'aggregate = "worst"': 'aggregate = "pooled"'})
+    code, out, err = _run(capsys, "optimize", str(study))
+    assert code == 0, err
+    assert "(position S/N of the mean square pooled over the poses)" in out
+    assert "(share: of the mean square pooled over the poses)" in out
+    assert "binding pose" not in out and "largest error at pose" in out
+    assert "its S/N pooled over poses" in out and "mean over poses" not in out
+    code, out, err = _run(capsys, "optimize", str(study), "--format", "json")
+    data = json.loads(out)
+    assert data["binding_pose"] is None and data["largest_error_pose"] == "stretched"
+    assert data["contribution_of"] == "the mean square pooled over the poses" and data["converged"] is True
+
+
+def test_worst_aggregate_names_the_binding_pose(example_json):
+    assert example_json["binding_pose"] == example_json["largest_error_pose"]
+    assert example_json["contribution_of"] == "the binding pose's mean square"

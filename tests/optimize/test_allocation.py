@@ -72,7 +72,7 @@ def test_continuous_meets_the_target_and_beats_a_fine_grid():
 def test_rms_target_and_worst_versus_mean_over_poses():
     two_poses = MeanSquareModel(NAMES, np.array([[1.0, 1.0, 324.0, 64.0], [1.0, 1.0, 64.0, 64.0]]), "position", "cm")
     worst = allocate(two_poses, _costs(), Target("max_rms_error", 0.08, "worst"), method="continuous")
-    mean = allocate(two_poses, _costs(), Target("max_rms_error", 0.08, "mean"), method="continuous")
+    mean = allocate(two_poses, _costs(), Target("max_rms_error", 0.08, "pooled"), method="continuous")
     assert worst.feasible and mean.feasible
     assert np.max(two_poses.mean_square(worst.tolerances)) <= 0.08**2
     assert np.mean(two_poses.mean_square(mean.tolerances)) <= 0.08**2

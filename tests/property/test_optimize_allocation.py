@@ -31,7 +31,7 @@ def problems(draw):
         else:
             model = ReciprocalCost(a=rng.uniform(0, 2), b=rng.uniform(0.05, 2))
         costs.append(FactorCost(name, model, grades, (grades[0], grades[-1])))
-    aggregate = draw(st.sampled_from(["worst", "mean"]))
+    aggregate = draw(st.sampled_from(["worst", "pooled"]))
     model = MeanSquareModel(names, coefficients, "position", "m")
     # A target between the tightest and the loosest design, so that the search has something to do.
     tight = model.aggregate_mean_square(np.array([cost.grades[0] for cost in costs]), aggregate)

@@ -4,13 +4,15 @@ Runs the study's ``[optimize]`` section (:func:`robotol.study.optimize_section.o
 first-order model, a Monte Carlo confirmation, the Pareto front of cost against S/N, and the Sobol cross-check.
 Tolerances are printed in user units (degrees for angles, the robot's length unit for lengths).
 
-Exit status 2 with a one-line message for a study without an ``[optimize]`` section, and for a target that no
-allowed tolerance set meets (the message names the target and the best achievable value).
+Exit status 2 with a one-line message for a study without an ``[optimize]`` section, for a target that no
+allowed tolerance set meets (the message names the target and the best achievable value), and for a continuous
+search that did not converge (its design is never reported as the optimum).
 
 JSON keys: ``tolerances`` {parameter: value}, ``cost``, ``sn_db``, ``rms_error``, ``feasible``,
 ``confirmed_by_montecarlo`` {``sn_db``, ``samples``, ...}, ``pareto`` [{``cost``, ``sn_db``, ``tolerances``}],
-and beside them ``units``, ``names``, ``response``, ``error_unit``, ``target``, ``method``, ``binding_pose``,
-``constraint_active``, ``pose_sn_db``, ``best_sn_db``, ``widenable``, ``widening_limits``, ``contribution``,
+and beside them ``units``, ``names``, ``response``, ``error_unit``, ``target``, ``method``, ``binding_pose``
+(``null`` for ``aggregate = "pooled"``), ``largest_error_pose``, ``converged``, ``constraint_active``,
+``pose_sn_db``, ``best_sn_db``, ``widenable``, ``widening_limits``, ``contribution``, ``contribution_of``,
 ``sobol`` and ``ranking``.
 """
 
@@ -19,8 +21,13 @@ from __future__ import annotations
 import argparse
 
 from robotol.cli._output import add_format_option, print_json
-from robotol.errors import InfeasibleTargetError
-from robotol.report.optimize_text import infeasible_message, optimization_document, optimization_text
+from robotol.errors import InfeasibleTargetError, RobotolError
+from robotol.report.optimize_text import (
+    infeasible_message,
+    optimization_document,
+    optimization_text,
+    unconverged_message,
+)
 from robotol.study.optimize_section import optimize_study
 
 
@@ -41,6 +48,8 @@ def _run(arguments: argparse.Namespace) -> int:
     result = optimize_study(arguments.study)
     if not result.allocation.feasible:
         raise InfeasibleTargetError(infeasible_message(result))
+    if not result.allocation.converged:
+        raise RobotolError(unconverged_message(result))
     data = optimization_document(result)
     if arguments.format == "json":
         print_json(data)

@@ -109,10 +109,17 @@ class Allocation:
         Factors whose loosest allowed tolerance (largest grade, or upper bound) is within their widening limit:
         they can be set to it at no loss of feasibility (the paper's saving on insignificant factors).
     contribution : np.ndarray (F,)
-        Share of the limiting pose's mean square (or, for ``"mean"``, of the pooled mean square) per factor.
+        Share of the limiting pose's mean square (for ``"worst"``) or of the pooled mean square (``"pooled"``), per
+        factor.
     pareto : ParetoFront
     evaluated : int
         Tolerance sets evaluated (grid size, or the solver's function evaluations).
+    converged : bool
+        False when no start of the continuous solver converged to the chosen design: it meets the target but is
+        not shown to be the cheapest (never reported as the optimum; ``robotol optimize`` refuses it). Always True
+        for the exhaustive search.
+    solver_message : str
+        The solver's own words on its best start when it did not converge, else ``""``.
     """
 
     parameters: tuple[str, ...]
@@ -137,6 +144,8 @@ class Allocation:
     contribution: np.ndarray
     pareto: ParetoFront
     evaluated: int
+    converged: bool = True
+    solver_message: str = ""
 
 
 def _readonly(array: np.ndarray) -> np.ndarray:
@@ -235,6 +244,15 @@ def _exhaustive(model: MeanSquareModel, costs: Sequence[FactorCost], target: Tar
     return chosen, True, front, size
 
 
+@dataclass(frozen=True)
+class _Solution:
+    """The continuous solver's design for one ceiling (API units), whether it converged, and why not."""
+
+    tolerances: np.ndarray
+    converged: bool
+    message: str
+
+
 class _Continuous:
     """SLSQP on log-tolerances for one target ceiling."""
 
@@ -260,7 +278,13 @@ class _Continuous:
         shrink = 1.0 if worst <= ceiling else math.sqrt(ceiling / worst)
         return np.log(np.clip(self.upper * shrink, self.lower, self.upper))
 
-    def solve(self, ceiling: float, starts: Sequence[np.ndarray]) -> np.ndarray | None:
+    def solve(self, ceiling: float, starts: Sequence[np.ndarray]) -> _Solution | None:
+        """The cheapest repaired design over the starts (None if none is feasible), and whether it converged.
+
+        It converged when a start the solver reports as successful reaches its cost (to 1e-9 relative): a start
+        that stopped early (non-finite values, iteration limit) may still be the cheapest found, but is no proof
+        of the optimum.
+        """
         rows = self.rows / ceiling
         constraint = {
             "type": "ineq",
@@ -268,7 +292,7 @@ class _Continuous:
             "jac": lambda x: -2.0 * rows * np.exp(2.0 * x)[np.newaxis, :],
         }
         bounds = list(zip(np.log(self.lower), np.log(self.upper), strict=True))
-        best = None
+        found: list[tuple[float, np.ndarray, bool, str]] = []
         for start in starts:
             outcome = minimize(
                 self.objective,
@@ -282,10 +306,12 @@ class _Continuous:
             t = self._repair(np.exp(outcome.x), ceiling)
             if t is None:
                 continue
-            value = float(_total_cost(self.costs, t))
-            if best is None or value < best[0]:
-                best = (value, t)
-        return None if best is None else best[1]
+            found.append((float(_total_cost(self.costs, t)), t, bool(outcome.success), str(outcome.message)))
+        if not found:
+            return None
+        value, t, _, message = min(found, key=lambda item: item[0])
+        converged = any(success and cost <= value + 1e-9 * abs(value) for cost, _, success, _ in found)
+        return _Solution(t, converged, "" if converged else message)
 
     def _repair(self, t: np.ndarray, ceiling: float) -> np.ndarray | None:
         """Clip into the bounds and remove a round-off excess over the ceiling; None if truly infeasible."""
@@ -333,13 +359,16 @@ def _continuous(
 
     best_possible = float(np.max(solver.rows @ solver.lower**2))
     ceiling = target.max_mean_square
+    converged, message = True, ""
     if best_possible > ceiling * (1.0 + _FEASIBILITY_RTOL):
         chosen, feasible = solver.lower.copy(), False
     else:
-        chosen = solver.solve(ceiling, start_points(ceiling, None))
-        if chosen is None:
+        solution = solver.solve(ceiling, start_points(ceiling, None))
+        if solution is None:
             # Every start failed (the target sits at the tightest design, to round-off): that design meets it.
             chosen = solver.lower.copy()
+        else:
+            chosen, converged, message = solution.tolerances, solution.converged, solution.message
         feasible = True
 
     # Pareto sweep: targets evenly spaced in dB between the loosest and the tightest design.
@@ -350,9 +379,10 @@ def _continuous(
     for level in np.linspace(loosest_sn, tightest_sn, pareto_points)[1:]:
         ceiling_level = 10.0 ** (-level / 10.0)
         solution = solver.solve(ceiling_level, start_points(ceiling_level, warm)[: min(3, starts + 1)])
+        # An unconverged point is a real design with its real cost; the front keeps it only if nothing beats it.
         if solution is not None:
-            points_t.append(solution)
-            warm = solution
+            points_t.append(solution.tolerances)
+            warm = solution.tolerances
     points_t.append(solver.lower.copy())
     if feasible:
         points_t.append(chosen)
@@ -362,7 +392,7 @@ def _continuous(
         sn_from_mean_square(model.aggregate_mean_square(designs, target.aggregate)),
         designs,
     )
-    return chosen, feasible, front, solver.evaluations
+    return chosen, feasible, front, solver.evaluations, converged, message
 
 
 def _widening(
@@ -429,10 +459,11 @@ def allocate(
     if starts < 1 or pareto_points < 2:
         raise RobotolError(f"starts = {starts} must be >= 1 and pareto_points = {pareto_points} >= 2")
     chosen_method = _choose_method(method, costs, max_combinations)
+    converged, solver_message = True, ""
     if chosen_method == "exhaustive":
         tolerances, feasible, front, evaluated = _exhaustive(model, costs, target)
     else:
-        tolerances, feasible, front, evaluated = _continuous(
+        tolerances, feasible, front, evaluated, converged, solver_message = _continuous(
             model, costs, target, starts=starts, pareto_points=pareto_points, seed=seed
         )
     pose_mean_square = model.mean_square(tolerances)
@@ -481,6 +512,8 @@ def allocate(
         contribution=_readonly(contribution),
         pareto=front,
         evaluated=int(evaluated),
+        converged=bool(converged),
+        solver_message=solver_message,
     )
 
 

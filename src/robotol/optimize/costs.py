@@ -138,7 +138,8 @@ class ExponentialCost:
     def log_derivative(self, tolerance: np.ndarray | float) -> np.ndarray:
         """Derivative of the cost with respect to ``log t``."""
         values = _positive_tolerances(tolerance)
-        return -self.b * self.c * values * np.exp(-self.c * values)
+        # In logarithms: b * c alone may overflow while b c t exp(-c t) is tiny (inf * 0 would give NaN).
+        return -np.exp(math.log(self.b) + math.log(self.c) + np.log(values) - self.c * values)
 
     def with_unit_scale(self, api_per_user: float) -> ExponentialCost:
         """The same curve for tolerances in API units (``t_user = t_api / scale``)."""

@@ -11,7 +11,8 @@ moment of the deviation distribution (``1 / k^2`` for a normal with ``sigma = t 
 +-t, ...). The coefficients are computed once; a whole grid of tolerance sets is then one matrix product.
 
 Aggregates over poses: ``"worst"`` is the largest mean square over poses (every pose must meet the target);
-``"mean"`` is the mean square pooled over poses, ``mean_p E[y_p^2]`` (the RMS error over all the poses).
+``"pooled"`` is the mean square pooled over poses, ``mean_p E[y_p^2]`` (the RMS error over all the poses: the
+study's ``[analysis] aggregate = "pooled"``, not its ``"mean"`` of the per-pose S/N).
 S/N values are smaller-the-better, ``-10 log10(mean square)`` dB of the error in ``unit``.
 
 Public names: ``MeanSquareModel``, ``Target``, ``AGGREGATES``, ``RESPONSES``, ``TARGET_KINDS``.
@@ -28,7 +29,7 @@ import numpy as np
 from robotol.errors import RobotolError, UnknownNameError
 from robotol.evaluate.sn import sn_from_mean_square
 
-Aggregate = Literal["worst", "mean"]
+Aggregate = Literal["worst", "pooled"]
 Response = Literal["position", "orientation"]
 TargetKind = Literal["min_sn_db", "max_rms_error"]
 AGGREGATES: tuple[str, ...] = get_args(Aggregate)
@@ -86,13 +87,13 @@ class MeanSquareModel:
         return (values * values) @ self.coefficients.T
 
     def rows(self, aggregate: str) -> np.ndarray:
-        """The constraint rows (R, F): one per pose for ``"worst"``, their mean (1 row) for ``"mean"``."""
+        """The constraint rows (R, F): one per pose for ``"worst"``, their mean (1 row) for ``"pooled"``."""
         if _choice("aggregate", aggregate, AGGREGATES) == "worst":
             return self.coefficients
         return self.coefficients.mean(axis=0, keepdims=True)
 
     def aggregate_mean_square(self, tolerances: np.ndarray, aggregate: str) -> np.ndarray:
-        """Aggregate mean square (...) over poses: the largest (``"worst"``) or the mean (``"mean"``)."""
+        """Aggregate mean square (...) over poses: the largest (``"worst"``) or the pooled mean (``"pooled"``)."""
         per_pose = self.mean_square(tolerances)
         if _choice("aggregate", aggregate, AGGREGATES) == "worst":
             return per_pose.max(axis=-1)
@@ -109,8 +110,8 @@ class Target:
         An S/N floor in dB, or an RMS error ceiling in the response unit.
     value : float
         The floor (dB, finite) or the ceiling (> 0, finite).
-    aggregate : {"worst", "mean"}
-        Every pose must meet it (``"worst"``), or the pooled mean square over poses (``"mean"``).
+    aggregate : {"worst", "pooled"}
+        Every pose must meet it (``"worst"``), or the mean square pooled over the poses (``"pooled"``).
     """
 
     kind: str

@@ -81,7 +81,8 @@ class MonteCarloConfirmation:
     Attributes
     ----------
     sn_db : float
-        Aggregate over poses as the target's (``"worst"``: the lowest pose S/N; ``"mean"``: the pooled mean square).
+        Aggregate over poses as the target's (``"worst"``: the lowest pose S/N; ``"pooled"``: the pooled mean
+        square).
     rms_error : float
         ``10^(-sn_db / 20)``, response unit.
     pose_sn_db, pose_sn_low, pose_sn_high : np.ndarray (P,)
@@ -156,7 +157,7 @@ class OptimizationResult:
 
 
 def _aggregate(mean_square: np.ndarray, aggregate: str) -> np.ndarray:
-    """The mean square aggregated over poses (the last axis): the largest (``"worst"``) or the mean."""
+    """The mean square aggregated over poses (the last axis): the largest (``"worst"``) or the pooled mean."""
     return mean_square.max(axis=-1) if aggregate == "worst" else mean_square.mean(axis=-1)
 
 

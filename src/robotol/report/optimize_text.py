@@ -4,7 +4,8 @@ Tolerances are in user units: degrees for angles, the robot's length unit for le
 
 Public names: ``optimization_document(result) -> dict`` (the JSON document; keys in :mod:`robotol.cli.optimize`),
 ``optimization_text(result, document) -> str``, ``infeasible_message(result) -> str`` (the one-line error for a
-target that no allowed tolerance set meets: the target and the best achievable value).
+target that no allowed tolerance set meets: the target and the best achievable value), ``unconverged_message(result)
+-> str`` (the one-line error for a continuous search that did not converge).
 """
 
 from __future__ import annotations
@@ -22,7 +23,7 @@ def _by_factor(result: OptimizationResult, values) -> dict[str, float]:
 
 def _target_text(result: OptimizationResult) -> str:
     target = result.allocation.target
-    where = "at every pose" if target.aggregate == "worst" else "on average over the poses"
+    where = "at every pose" if target.aggregate == "worst" else "of the mean square pooled over the poses"
     if target.kind == "min_sn_db":
         return f"min_sn_db = {target.value:g} dB ({result.allocation.response} S/N {where})"
     return f"max_rms_error = {target.value:g} {result.allocation.unit} ({result.allocation.response} error {where})"
@@ -36,6 +37,23 @@ def infeasible_message(result: OptimizationResult) -> str:
         f"target {_target_text(result)} cannot be met: the best achievable is {allocation.best_sn_db:.4g} dB "
         f"(RMS error {best_rms:.4g} {allocation.unit}) with every tolerance at its tightest"
     )
+
+
+def unconverged_message(result: OptimizationResult) -> str:
+    """The one-line message for a continuous search none of whose starts converged to the design it found."""
+    allocation = result.allocation
+    return (
+        f"the continuous search for target {_target_text(result)} did not converge ({allocation.solver_message}): "
+        f"its best design (cost {format_number(allocation.cost)}) meets the target but is not shown to be the "
+        'cheapest; check the cost coefficients\' scale, or give grades and use method = "exhaustive"'
+    )
+
+
+def _share_of(result: OptimizationResult) -> str:
+    """What the share column is a share of."""
+    if result.allocation.target.aggregate == "worst":
+        return "the binding pose's mean square"
+    return "the mean square pooled over the poses"
 
 
 def optimization_document(result: OptimizationResult) -> dict[str, Any]:
@@ -88,13 +106,16 @@ def optimization_document(result: OptimizationResult) -> dict[str, Any]:
         },
         "method": allocation.method,
         "evaluated": allocation.evaluated,
-        "binding_pose": poses_names[allocation.limiting_pose],
+        "binding_pose": poses_names[allocation.limiting_pose] if allocation.target.aggregate == "worst" else None,
+        "largest_error_pose": poses_names[allocation.limiting_pose],
+        "converged": allocation.converged,
         "constraint_active": allocation.constraint_active,
         "pose_sn_db": dict(zip(poses_names, allocation.pose_sn_db.tolist(), strict=True)),
         "best_sn_db": allocation.best_sn_db,
         "widenable": list(allocation.widenable),
         "widening_limits": result.in_user_units(allocation.widening_limits),
         "contribution": _by_factor(result, allocation.contribution),
+        "contribution_of": _share_of(result),
     }
     if result.sobol is not None:
         data["sobol"] = {
@@ -119,7 +140,7 @@ def optimization_document(result: OptimizationResult) -> dict[str, Any]:
     return data
 
 
-_POSE_AGGREGATE = {"worst": "worst over poses", "mean": "mean over poses"}
+_POSE_AGGREGATE = {"worst": "worst over poses", "pooled": "pooled over poses"}
 
 
 def optimization_text(result: OptimizationResult, data: dict[str, Any]) -> str:
@@ -140,11 +161,14 @@ def optimization_text(result: OptimizationResult, data: dict[str, Any]) -> str:
             f"{'any' if math.isinf(limit) else format_number(limit):>12}  "
             f"{'yes' if parameter in allocation.widenable else ''}"
         )
+    pose = data["largest_error_pose"]
+    where = f"binding pose {pose}" if allocation.target.aggregate == "worst" else f"largest error at pose {pose}"
     lines += [
+        f"(share: of {data['contribution_of']})",
         "",
         f"cost: {format_number(allocation.cost)}",
         f"S/N (first order): {format_number(allocation.sn_db)} dB, RMS error {format_number(allocation.rms_error)} "
-        f"{allocation.unit}; binding pose {data['binding_pose']}",
+        f"{allocation.unit}; {where}",
     ]
     if result.confirmation is not None:
         confirmation = result.confirmation

@@ -70,6 +70,13 @@ FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
 PositiveFloat = Annotated[float, Field(gt=0.0, allow_inf_nan=False)]
 NonNegativeFloat = Annotated[float, Field(ge=0.0, allow_inf_nan=False)]
 
+MAX_COST_COEFFICIENT = 1e100
+"""Largest cost coefficient ``a``, ``b`` or ``c`` (per user unit): far beyond any price or rate, and small enough
+that the costs, their sum and the solver's gradients (``b c t exp(-c t)``, after the conversion of degrees to
+radians) stay finite floats."""
+CostCoefficient = Annotated[float, Field(gt=0.0, le=MAX_COST_COEFFICIENT, allow_inf_nan=False)]
+FixedCost = Annotated[float, Field(ge=0.0, le=MAX_COST_COEFFICIENT, allow_inf_nan=False)]
+
 MAX_ABS_SN_DB = 300.0
 """Largest magnitude of a target S/N, dB: 10^(-S/N/10) overflows a float beyond about 3000 dB, and 300 dB (an RMS
 error of 1e-15 length units) is already far beyond any machining."""
@@ -115,8 +122,8 @@ class ReciprocalCostEntry(_ContinuousEntry):
     """``cost = a + b / t`` with ``t`` in user units."""
 
     model: Literal["reciprocal"]
-    a: NonNegativeFloat = 0.0
-    b: PositiveFloat
+    a: FixedCost = 0.0
+    b: CostCoefficient
 
     def cost_model(self, api_per_user: float) -> ReciprocalCost:
         """The model for tolerances in API units."""
@@ -127,9 +134,9 @@ class ExponentialCostEntry(_ContinuousEntry):
     """``cost = a + b exp(-c t)`` with ``t`` in user units."""
 
     model: Literal["exponential"]
-    a: NonNegativeFloat = 0.0
-    b: PositiveFloat
-    c: PositiveFloat
+    a: FixedCost = 0.0
+    b: CostCoefficient
+    c: CostCoefficient
 
     def cost_model(self, api_per_user: float) -> ExponentialCost:
         """The model for tolerances in API units."""
@@ -143,7 +150,7 @@ class TableCostEntry(BaseModel):
 
     model: Literal["table"]
     tolerances: tuple[PositiveFloat, ...]
-    costs: tuple[NonNegativeFloat, ...]
+    costs: tuple[FixedCost, ...]
 
     @model_validator(mode="after")
     def _check_table(self):
@@ -227,7 +234,7 @@ class OptimizeSection(BaseModel):
     model_config = _STRICT
 
     response: Literal["position", "orientation"] = "position"
-    aggregate: Literal["worst", "mean"] = "worst"
+    aggregate: Literal["worst", "pooled"] = "worst"
     method: Literal["auto", "exhaustive", "continuous"] = "auto"
     target: TargetSection
     costs: dict[str, CostEntry] = Field(min_length=1, description="one cost model per factor, by parameter name")
@@ -238,6 +245,18 @@ class OptimizeSection(BaseModel):
     pareto_points: int = Field(default=25, ge=2, le=500, description="targets swept for a continuous Pareto front")
     montecarlo: ConfirmationSection = Field(default_factory=ConfirmationSection)
     sobol: SobolSection = Field(default_factory=SobolSection)
+
+    @field_validator("aggregate", mode="before")
+    @classmethod
+    def _renamed_aggregate(cls, value):
+        # Earlier files said "mean" for the pooled mean square, which the study's [analysis] calls "pooled" (its
+        # "mean" is the mean of the per-pose S/N): refuse the old name rather than guess which was meant.
+        if value == "mean":
+            raise ValueError(
+                'got "mean"; the mean square pooled over the poses is called "pooled" (as in [analysis] aggregate); '
+                'valid: "worst", "pooled"'
+            )
+        return value
 
     @model_validator(mode="after")
     def _check_units_of_target(self):
