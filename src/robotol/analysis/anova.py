@@ -317,6 +317,8 @@ def anova(
         if two_level and len(lenth_terms) >= 2:
             effects = _lenth_effects(table, counts, lenth_terms, means)
             lenth = lenth_analysis(effects, unpooled, alpha)
+            if lenth.note:
+                warnings.append(lenth.note)
         else:
             warnings.append("Lenth's method not applied: it needs at least two single-DF terms of two-level factors")
 

@@ -4,6 +4,12 @@ Lenth (1989), "Quick and easy analysis of unreplicated factorials", Technometric
 ``s0 = 1.5 median|c|``, ``PSE = 1.5 median{|c| : |c| < 2.5 s0}``, margin of error ``ME = t(1 - alpha/2, m/3) PSE``
 and simultaneous margin ``SME = t(gamma, m/3) PSE`` with ``gamma = (1 + (1 - alpha)^(1/m)) / 2``, for ``m``
 effects ``c``. An effect is judged significant when ``|c| > ME``.
+
+Effects equal to zero to round-off (:mod:`robotol.analysis.roundoff`) are structural in a simulation (a parameter
+that cannot move the response), not noise: when more than half of the effects are such zeros the median is zero,
+the PSE is zero and every other effect would be "significant". They are therefore left out of the PSE (``m`` is
+then the number of the other effects), and the result says so in ``note``; with fewer than two other effects there
+is nothing to estimate the noise from, and no effect is judged significant.
 """
 
 from __future__ import annotations
@@ -14,6 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import stats
 
+from robotol.analysis.roundoff import at_round_off
 from robotol.errors import DesignError
 
 
@@ -31,6 +38,8 @@ class LenthResult:
     simultaneous_margin_of_error : SME at ``alpha`` (for all ``m`` effects together)
     significant : ``|effect| > margin_of_error`` per effect, (m,)
     alpha : the significance level used
+    zero_effects : effects that are zero to round-off (left out of the PSE when more than half are)
+    note : how the zero effects were handled, in words (``""`` when nothing special was done)
     """
 
     sources: tuple[str, ...]
@@ -41,6 +50,8 @@ class LenthResult:
     simultaneous_margin_of_error: float
     significant: tuple[bool, ...]
     alpha: float
+    zero_effects: int = 0
+    note: str = ""
 
 
 def lenth_analysis(effects: np.ndarray, sources: Sequence[str], alpha: float = 0.05) -> LenthResult:
@@ -51,13 +62,37 @@ def lenth_analysis(effects: np.ndarray, sources: Sequence[str], alpha: float = 0
     if not 0.0 < alpha < 1.0:
         raise DesignError(f"alpha {alpha}: expected a level between 0 and 1")
     magnitudes = np.abs(values)
-    initial = 1.5 * np.median(magnitudes)
-    trimmed = magnitudes[magnitudes < 2.5 * initial]
-    pseudo_standard_error = float(1.5 * np.median(trimmed)) if trimmed.size else 0.0
-    degrees = values.size / 3.0
-    gamma = (1.0 + (1.0 - alpha) ** (1.0 / values.size)) / 2.0
-    margin = float(stats.t.ppf(1.0 - alpha / 2.0, degrees) * pseudo_standard_error)
-    simultaneous = float(stats.t.ppf(gamma, degrees) * pseudo_standard_error)
+    zero = at_round_off(magnitudes, float(np.max(magnitudes)))
+    values[zero] = 0.0
+    magnitudes[zero] = 0.0
+    zeros = int(np.count_nonzero(zero))
+    basis, note = magnitudes, ""
+    if 2 * zeros > values.size:
+        basis = magnitudes[~zero]
+        kept = ", ".join(name for name, flag in zip(sources, zero, strict=True) if not flag)
+        if basis.size >= 2:
+            note = (
+                f"{zeros} of {values.size} effects are zero to round-off (no effect at all): Lenth's pseudo standard "
+                f"error is estimated from the other {basis.size} ({kept}), not from those zeros"
+            )
+        else:
+            others = f"only {kept} is not" if kept else "none is not"
+            note = (
+                f"{zeros} of {values.size} effects are zero to round-off (no effect at all) and {others}: there is "
+                "no noise to judge significance against, so no effect is declared significant"
+            )
+    if basis.size >= 2:
+        initial = 1.5 * np.median(basis)
+        trimmed = basis[basis < 2.5 * initial]
+        pseudo_standard_error = float(1.5 * np.median(trimmed)) if trimmed.size else 0.0
+        degrees = basis.size / 3.0
+        gamma = (1.0 + (1.0 - alpha) ** (1.0 / basis.size)) / 2.0
+        margin = float(stats.t.ppf(1.0 - alpha / 2.0, degrees) * pseudo_standard_error)
+        simultaneous = float(stats.t.ppf(gamma, degrees) * pseudo_standard_error)
+        significant = magnitudes > margin
+    else:
+        pseudo_standard_error = margin = simultaneous = float("nan")
+        significant = np.zeros(values.size, dtype=bool)
     with np.errstate(divide="ignore", invalid="ignore"):
         t_ratios = values / pseudo_standard_error
     values.setflags(write=False)
@@ -69,6 +104,8 @@ def lenth_analysis(effects: np.ndarray, sources: Sequence[str], alpha: float = 0
         t_ratios=t_ratios,
         margin_of_error=margin,
         simultaneous_margin_of_error=simultaneous,
-        significant=tuple(bool(item) for item in magnitudes > margin),
+        significant=tuple(bool(item) for item in significant),
         alpha=float(alpha),
+        zero_effects=zeros,
+        note=note,
     )

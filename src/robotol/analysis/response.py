@@ -12,6 +12,7 @@ import numpy as np
 from scipy import stats
 
 from robotol.analysis._design import checked_factor_names, level_counts, level_table_array, run_values
+from robotol.analysis.roundoff import snap_ties
 from robotol.errors import DesignError, UnknownNameError
 
 
@@ -26,7 +27,8 @@ class FactorResponse:
     response_means : mean response at each level (levels,), or None when no response was given
     delta : ``max(sn_means) - min(sn_means)``
     response_delta : ``max - min`` of ``response_means`` (NaN without responses)
-    rank : 1 for the largest S/N delta; equal deltas share the smallest rank
+    rank : 1 for the largest S/N delta; deltas equal to round-off (:mod:`robotol.analysis.roundoff`) share the
+        smallest rank
     best_level : 0-based level with the largest mean S/N
     """
 
@@ -95,7 +97,8 @@ def response_table(
     run_means = None if response is None else run_values(response, table.shape[0], "response").mean(axis=1)
     sn_means = [_level_means(table, counts, column, sn_values) for column in range(len(names))]
     deltas = np.array([np.ptp(means) for means in sn_means])
-    ranks = stats.rankdata(-deltas, method="min").astype(int)
+    # Deltas equal to round-off (symmetric factors differ by 1e-14 dB) tie rather than rank in an arbitrary order.
+    ranks = stats.rankdata(-snap_ties(deltas), method="min").astype(int)
     lines = []
     for column, name in enumerate(names):
         response_means = None if run_means is None else _level_means(table, counts, column, run_means)

@@ -23,13 +23,13 @@ Public names: ``SobolIndices``, ``sobol_indices``, ``RankAgreement``, ``rank_agr
 
 from __future__ import annotations
 
-import itertools
 from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 from scipy import stats
 
+from robotol.analysis.roundoff import snap_ties
 from robotol.design.experiment import scaled_deviations
 from robotol.design.factors import parameter_flat_indices
 from robotol.errors import RobotolError, UnknownNameError
@@ -218,19 +218,6 @@ class RankAgreement:
     agree_on_most_significant: bool
 
 
-def _snap_ties(values: np.ndarray, relative: float = 1e-9) -> np.ndarray:
-    """Values within ``relative`` of the largest magnitude of each other become equal (the first of each run)."""
-    scale = float(np.max(np.abs(values))) if values.size else 0.0
-    if scale == 0.0:
-        return values.copy()
-    order = np.argsort(values, kind="stable")
-    snapped = values.copy()
-    for previous, current in itertools.pairwise(order):
-        if snapped[current] - snapped[previous] <= relative * scale:
-            snapped[current] = snapped[previous]
-    return snapped
-
-
 def _ranks(importance: np.ndarray) -> np.ndarray:
     ranks = stats.rankdata(-importance, method="min").astype(int)
     ranks.setflags(write=False)
@@ -258,7 +245,7 @@ def rank_agreement(parameters: Sequence[str], sobol_total: np.ndarray, anova: np
     if not (np.all(np.isfinite(sobol)) and np.all(np.isfinite(variance))):
         raise RobotolError("importances must be finite")
     # Values equal to round-off (the planar arm's two links enter the S/N symmetrically) are ties, not a ranking.
-    sobol, variance = _snap_ties(sobol), _snap_ties(variance)
+    sobol, variance = snap_ties(sobol), snap_ties(variance)
     if len(names) >= 2 and np.ptp(sobol) > 0.0 and np.ptp(variance) > 0.0:
         outcome = stats.kendalltau(sobol, variance)
         tau, p_value = float(outcome.statistic), float(outcome.pvalue)

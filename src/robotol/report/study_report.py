@@ -6,12 +6,15 @@ Public names: ``study_document(result, figures=None) -> Document``, ``findings(r
 
 from __future__ import annotations
 
+import dataclasses
+import math
 import os
 from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
 
+from robotol.analysis.roundoff import ROUND_OFF, at_round_off
 from robotol.atomic import atomic_directory
 from robotol.report.design_text import alias_lines, design_findings, lenth_reason
 from robotol.report.document import (
@@ -32,6 +35,7 @@ from robotol.report.tables import csv_text
 from robotol.study.result import DeviationSpread, SNEstimate, StudyAnalysis, StudyResult, result_json_text
 from robotol.study.rpy_check import inflated_rpy_poses
 from robotol.study.tables import (
+    ResultTable,
     anova_table,
     cases_table,
     evaluations_table,
@@ -56,12 +60,17 @@ def _response_findings(result: StudyResult, analysis: StudyAnalysis) -> list[str
     lines = []
     unit = _unit_of(result, analysis.response)
     # Only terms above the noise are "largest": a pure-SS contribution at or below zero (MS below the error MS)
-    # stays in the ANOVA table as it is, explained there, and is never printed here as "-0.0 %".
+    # stays in the ANOVA table as it is, explained there, and is never printed here as "-0.0 %"; nor is a term
+    # whose SS is round-off (a factor with no effect at all).
+    total = analysis.anova.total.ss
     ranked = sorted(
         (
             row
             for row in analysis.anova.term_rows
-            if not row.pooled and np.isfinite(row.contribution_percent) and row.contribution_percent > 0.0
+            if not row.pooled
+            and np.isfinite(row.contribution_percent)
+            and row.contribution_percent > 0.0
+            and not at_round_off(row.ss, total)
         ),
         key=lambda row: -row.contribution_percent,
     )
@@ -275,22 +284,51 @@ def _overview(result: StudyResult) -> Bullets:
     return Bullets(tuple(items))
 
 
+def _anova_shown(analysis: StudyAnalysis) -> ResultTable:
+    """The ANOVA table as the report shows it: SS, MS and F of a term whose SS is round-off next to the total SS
+    (a factor with no effect at all: SS 1e-28 dB^2) are 0, and so is a contribution at round-off of 100 %.
+    The CSV and results.json keep the computed values."""
+    table = anova_table(analysis)
+    total = analysis.anova.total.ss
+    rows, zeroed = [], False
+    for source, df, ss, ms, f_value, p_value, contribution, pooled in table.rows:
+        if source != "total" and bool(at_round_off(ss, total)) and ss != 0.0:
+            ss, ms, zeroed = 0.0, 0.0, True
+            f_value = 0.0 if math.isfinite(f_value) else f_value
+        if math.isfinite(contribution) and bool(at_round_off(contribution, 100.0)):
+            contribution = 0.0
+        rows.append((source, df, ss, ms, f_value, p_value, contribution, pooled))
+    note = table.note
+    if zeroed:
+        note += (
+            f" SS below {ROUND_OFF:g} of the total SS are round-off and shown as 0 (with their MS and F); the CSV "
+            "keeps the computed values."
+        )
+    return dataclasses.replace(table, rows=tuple(rows), note=note.strip())
+
+
 def _analysis_blocks(result: StudyResult, analysis: StudyAnalysis, figures: dict[str, Figure]) -> list[Block]:
     blocks: list[Block] = [TableBlock(response_table(analysis))]
     key = f"main_effects_{analysis.response}_{analysis.estimator}"
     if key in figures:
         blocks.append(FigureBlock(figures[key]))
-    blocks.append(TableBlock(anova_table(analysis)))
+    blocks.append(TableBlock(_anova_shown(analysis)))
     key = f"anova_{analysis.response}_{analysis.estimator}"
     if key in figures:
         blocks.append(FigureBlock(figures[key]))
     if analysis.anova.lenth is not None:
         lenth = analysis.anova.lenth
+        if math.isfinite(lenth.pseudo_standard_error):
+            judged = (
+                f"Lenth's pseudo standard error {format_number(lenth.pseudo_standard_error)} dB, "
+                f"margin of error {format_number(lenth.margin_of_error)} dB"
+            )
+        else:
+            judged = "Lenth's method has no noise to estimate"
+        note = f" ({lenth.note})" if lenth.note else ""
         blocks.append(
             Paragraph(
-                f"{lenth_reason(analysis.anova)}: Lenth's pseudo standard error "
-                f"{format_number(lenth.pseudo_standard_error)} dB, "
-                f"margin of error {format_number(lenth.margin_of_error)} dB; significant: "
+                f"{lenth_reason(analysis.anova)}: {judged}{note}; significant: "
                 f"{', '.join(analysis.anova.significant()) or 'none'}."
             )
         )
@@ -337,7 +375,7 @@ def study_document(result: StudyResult, figures: tuple[Figure, ...] | None = Non
         for analysis in result.analyses:
             if analysis.response == response and analysis is not primary:
                 blocks.append(Heading(f"ANOVA of the {response} S/N by {analysis.estimator}", level=3))
-                blocks.append(TableBlock(anova_table(analysis)))
+                blocks.append(TableBlock(_anova_shown(analysis)))
     if len(result.poses.names) > 1:
         blocks.append(Heading("S/N per pose"))
         blocks.append(

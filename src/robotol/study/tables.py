@@ -230,8 +230,19 @@ def anova_table(analysis: StudyAnalysis) -> ResultTable:
         f"ANOVA, {analysis.response} S/N ({analysis.estimator}, {analysis.aggregate} over poses)",
         columns,
         rows,
-        note=" ".join(note for note in notes if note),
+        note=_sentences(notes),
     )
+
+
+def _sentences(notes: list[str]) -> str:
+    """Notes as sentences: each capitalised and ended with a full stop ("No pooling. Contribution = ...")."""
+    parts = []
+    for note in notes:
+        text = note.strip()
+        if text:
+            text = text[0].upper() + text[1:]
+            parts.append(text if text.endswith((".", "!", "?")) else text + ".")
+    return " ".join(parts)
 
 
 def improvements_table(analysis: StudyAnalysis) -> ResultTable:

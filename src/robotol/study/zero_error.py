@@ -3,12 +3,12 @@
 A simulated S/N has no noise, so the ANOVA's error holds only what the model leaves out (unfitted interactions)
 and the scatter of repeated runs. When the inner design repeats its runs and the model explains the rest, the
 error sum of squares is zero (or rounding, ~1e-30), every F ratio is infinite (or 1e15) and every term, even one
-with no physical effect, reads as significant. ``guard_zero_error`` detects an error SS at or below
-``ZERO_ERROR_FRACTION`` of the total SS, replaces the F and p of every term by NaN, records why in the warnings and,
-when every unpooled term is a single-DF term of two-level factors, judges significance by Lenth's pseudo standard
-error (``AnovaResult.lenth``, which ``AnovaResult.significant()`` then uses).
+with no physical effect, reads as significant. ``guard_zero_error`` detects an error SS that is round-off next to
+the total SS (:func:`robotol.analysis.roundoff.at_round_off`), replaces the F and p of every term by NaN, records
+why in the warnings and, when every unpooled term is a single-DF term of two-level factors, judges significance by
+Lenth's pseudo standard error (``AnovaResult.lenth``, which ``AnovaResult.significant()`` then uses).
 
-Public names: ``ZERO_ERROR_FRACTION``, ``guard_zero_error``, ``ZERO_ERROR_WARNING``.
+Public names: ``guard_zero_error``, ``ZERO_ERROR_WARNING``.
 """
 
 from __future__ import annotations
@@ -20,9 +20,8 @@ from collections.abc import Sequence
 import numpy as np
 
 from robotol.analysis import AnovaResult, lenth_analysis, parse_term
+from robotol.analysis.roundoff import at_round_off
 
-ZERO_ERROR_FRACTION = 1e-12
-"""Error SS at or below this fraction of the total SS counts as exactly zero (rounding of a deterministic S/N)."""
 ZERO_ERROR_WARNING = (
     "zero error: the error sum of squares is zero to rounding (a deterministic simulation, and repeated runs or a "
     "model that explains every case), so F ratios are infinite and meaningless; F and p are not given"
@@ -48,7 +47,8 @@ def guard_zero_error(
         Significance level of Lenth's method.
     """
     error, total = result.error, result.total
-    if error.df == 0 or not total.ss > 0 or error.ss > ZERO_ERROR_FRACTION * total.ss:
+    # Zero to round-off next to the total SS (the analysis' one rule): the rounding of a deterministic S/N.
+    if error.df == 0 or not total.ss > 0 or not at_round_off(error.ss, total.ss):
         return result
     rows = tuple(
         dataclasses.replace(row, f=math.nan, p=math.nan) if row.source not in ("error", "total") else row
@@ -67,6 +67,8 @@ def guard_zero_error(
         effects = 2.0 * (np.asarray(sn, dtype=float) @ contrasts) / table.shape[0]
         lenth = lenth_analysis(effects, [row.source for row in unpooled], alpha)
         warnings.append("significance judged by Lenth's pseudo standard error of the effects instead")
+        if lenth.note:
+            warnings.append(lenth.note)
     else:
         warnings.append("no significance test: Lenth's method needs two or more single-DF terms of two-level factors")
     return dataclasses.replace(result, rows=rows, warnings=tuple(warnings), lenth=lenth)
