@@ -734,3 +734,122 @@ def test_init_with_a_non_utf8_file_name(tmp_path, capsys):
     if code == 2:
         assert captured.err.startswith("robotol: error: ") and captured.err.count("\n") == 1
     assert sorted(path.name for path in tmp_path.iterdir() if path.name.startswith(".")) == []
+
+
+# --- study, optimize and analysis defects: tracebacks, overflow, unconverged solver, wrong defaults -----------------
+
+ORTHOGONAL_INNER = """\
+schema_version = 1
+[study]
+name = "orthogonal"
+[robot]
+builtin = "planar2"
+[[poses]]
+name = "bent"
+joints_deg = [20.0, 45.0]
+[[factors]]
+parameter = "a1"
+tolerances = [0.015, 0.03]
+[[factors]]
+parameter = "a2"
+tolerances = [0.015, 0.03]
+[[factors]]
+parameter = "theta1"
+tolerances_deg = [0.15, 0.3]
+[[factors]]
+parameter = "theta2"
+tolerances_deg = [0.15, 0.3]
+[design.inner]
+array = "L8"
+[analysis]
+reference_case = 8
+"""
+
+
+@pytest.mark.parametrize(
+    "estimators",
+    [
+        "[estimators.taguchi]\n",
+        "[estimators.montecarlo]\nsamples = 100\n",
+        "[estimators.taguchi]\n[estimators.montecarlo]\nsamples = 100\n",
+    ],
+    ids=["taguchi", "montecarlo", "taguchi+montecarlo"],
+)
+def test_orthogonal_inner_array_without_analytic_runs(work, capsys, estimators):
+    _write(work, "case.toml", ORTHOGONAL_INNER + estimators)
+    assert main(["run", "case.toml", "--out", "report"]) == 0
+    captured = capsys.readouterr()
+    assert "Traceback" not in captured.err and (work / "report" / "results.json").is_file()
+
+
+def test_exponential_cost_coefficients_that_overflow_are_refused(work, capsys):
+    text = (STUDY + OPTIMIZE).replace(
+        'model = "reciprocal"\na = 2.0\nb = 0.03', 'model = "exponential"\na = 2.0\nb = 1e200\nc = 1e200'
+    )
+    _write(work, "case.toml", text)
+    for command in ("validate", "optimize"):
+        assert_one_line_error(
+            capsys, [command, "case.toml"], "optimize.costs.a1.exponential.b: got 1e+200", "<= 1e+100", directory=work
+        )
+
+
+def test_optimize_aggregate_mean_is_refused_with_its_new_name(work, capsys):
+    _write(work, "case.toml", (STUDY + OPTIMIZE).replace('aggregate = "worst"', 'aggregate = "mean"'))
+    assert_one_line_error(capsys, ["optimize", "case.toml"], "optimize.aggregate", '"pooled"', directory=work)
+
+
+def test_optimize_refuses_an_unconverged_search(work, capsys, monkeypatch):
+    import robotol.optimize.allocation as allocation
+
+    real = allocation.minimize
+
+    def stalled(*arguments, **keywords):
+        outcome = real(*arguments, **keywords)
+        outcome.success, outcome.message = False, "Iteration limit reached"
+        return outcome
+
+    monkeypatch.setattr(allocation, "minimize", stalled)
+    assert_one_line_error(
+        capsys, ["optimize", "optimize.toml"], "did not converge (Iteration limit reached)", directory=work
+    )
+
+
+def test_exponential_cost_with_huge_coefficients_leaks_no_warning(work, capsys):
+    text = (STUDY + OPTIMIZE).replace(
+        'model = "reciprocal"\na = 2.0\nb = 0.03', 'model = "exponential"\na = 2.0\nb = 1e99\nc = 1e99'
+    )
+    _write(work, "case.toml", text)
+    completed = subprocess.run(
+        [sys.executable, "-W", "error::RuntimeWarning", "-m", "robotol", "optimize", "case.toml", "--format", "json"],
+        capture_output=True,
+        text=True,
+        cwd=work,
+        timeout=300,
+        check=False,
+    )
+    assert completed.returncode == 0, completed.stderr[-500:]
+    assert "Warning" not in completed.stderr
+    assert '"converged": true' in completed.stdout
+
+
+def test_init_with_a_robot_file_writes_a_starter_that_validates(work, capsys):
+    robot = Path(__file__).resolve().parents[2] / "src" / "robotol" / "kinematics" / "robots" / "ur5.toml"
+    _write(work, "my_arm.toml", robot.read_text(encoding="utf-8"))
+    assert main(["init", "--robot", "my_arm.toml", "--out", "starter.toml"]) == 0
+    assert 'file = "my_arm.toml"' in (work / "starter.toml").read_text(encoding="utf-8")
+    capsys.readouterr()
+    assert main(["validate", "starter.toml"]) == 0
+
+
+def test_rpy_metric_at_the_ur5_singularity_is_flagged(work, capsys):
+    text = (
+        'schema_version = 1\n[study]\nname = "ur5"\n[robot]\nbuiltin = "ur5"\n[[poses]]\nname = "singular"\n'
+        "joints_deg = [0, -90, 90, -90, 0, 0]\n"
+        + "".join(f'[[factors]]\nparameter = "theta{joint}"\ntolerances_deg = [0.05, 0.1]\n' for joint in range(1, 7))
+        + '[design.inner]\narray = "L8"\n[responses]\nmeasure = "orientation"\norientation_metric = "rpy"\n'
+        "[estimators.taguchi]\n"
+    )
+    _write(work, "case.toml", text)
+    assert main(["validate", "case.toml"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[1].startswith('warning: Orientation metric "rpy" at pose singular: pitch 90.00 deg')
