@@ -26,6 +26,9 @@ from robotol.kinematics.metrics import rpy_inflation
 RPY_PITCH_MARGIN_DEG = 5.0
 """A pose whose nominal pitch is within this many degrees of +-90 deg is reported."""
 
+_BATCH_EVALUATIONS = 65_536
+"""Forward-kinematics evaluations per batch of the check (a few MiB of working memory)."""
+
 RPY_INFLATION_LIMIT = 1.5
 """A pose where the RPY distance overstates the rotation by this factor or more is reported, wherever its pitch."""
 
@@ -59,8 +62,15 @@ def rpy_inflation_of_poses(
     loosest = np.array([max(factor.tolerances) for factor in factors], dtype=float)
     deviations = scaled_deviations(robot, parameter_flat_indices(robot, parameters), loosest, noise.multipliers)
     nominal = np.asarray(poses.rotation)
-    perturbed = forward_kinematics(robot, poses.joints, deviations[:, np.newaxis, :, :]).rotation
-    return rpy_inflation(nominal, perturbed)
+    joints = np.asarray(poses.joints)
+    # Poses in chunks, so that a study of many poses stays within a bounded batch (runs x chunk evaluations).
+    chunk = max(1, _BATCH_EVALUATIONS // deviations.shape[0])
+    ratios = []
+    for start in range(0, joints.shape[0], chunk):
+        stop = start + chunk
+        perturbed = forward_kinematics(robot, joints[start:stop], deviations[:, np.newaxis, :, :]).rotation
+        ratios.append(rpy_inflation(nominal[start:stop], perturbed))
+    return np.concatenate(ratios)
 
 
 def inflated_rpy_poses(
