@@ -190,3 +190,22 @@ def test_auto_says_when_it_searched_the_grades_only(tmp_path, capsys):
     code, out, err = _run(capsys, "optimize", str(study))
     assert code == 0, err
     assert "method: exhaustive over the grades only (" in out
+
+
+def test_pooled_aggregate_says_pooled_everywhere(capsys, tmp_path):
+    study = _variant(tmp_path, **{'aggregate = "worst"': 'aggregate = "pooled"'})
+    code, out, err = _run(capsys, "optimize", str(study))
+    assert code == 0, err
+    assert "(position S/N of the mean square pooled over the poses)" in out
+    assert "(share: of the mean square pooled over the poses)" in out
+    assert "binding pose" not in out and "largest error at pose" in out
+    assert "its S/N pooled over poses" in out and "mean over poses" not in out
+    code, out, err = _run(capsys, "optimize", str(study), "--format", "json")
+    data = json.loads(out)
+    assert data["binding_pose"] is None and data["largest_error_pose"] == "stretched"
+    assert data["contribution_of"] == "the mean square pooled over the poses" and data["converged"] is True
+
+
+def test_worst_aggregate_names_the_binding_pose(example_json):
+    assert example_json["binding_pose"] == example_json["largest_error_pose"]
+    assert example_json["contribution_of"] == "the binding pose's mean square"

@@ -62,7 +62,7 @@ def init_command(arguments: argparse.Namespace) -> int:
     from robotol.study.starter import report_directory_name
 
     target = _study_path(arguments.out, arguments.robot, force=arguments.force)
-    text = starter_study(arguments.robot, file_name=target.name)
+    text = starter_study(arguments.robot, file_name=target.name, study_directory=target.parent)
     write_text_atomic(target, text)
     print(f"wrote {target} (robot {arguments.robot}); next: robotol validate {target}, then")
     print(f"  robotol run {target} --out {report_directory_name(target.name)}")

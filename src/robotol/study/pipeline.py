@@ -21,7 +21,6 @@ from robotol.evaluate.analytic import analytic_estimate
 from robotol.evaluate.distributions import second_moment
 from robotol.evaluate.montecarlo import montecarlo_estimate
 from robotol.evaluate.taguchi import taguchi_estimate
-from robotol.kinematics import rpy_angles
 from robotol.study.loader import StudyFile, read_study, study_from_config
 from robotol.study.resolve import ResolvedStudy, resolve_study
 from robotol.study.result import (
@@ -185,11 +184,17 @@ def _distribution_spread(distribution: str, k: float) -> DeviationSpread:
 
 
 def _analytic_distribution(config: StudyConfig) -> tuple[str, float]:
-    """The analytic estimator's deviations: its own settings, else the Monte Carlo ones, else normal k = 1."""
+    """The analytic estimator's deviations: its own settings, else the Monte Carlo ones, else normal k = 1.
+
+    The tightening search screens sets analytically even when the study has no ``[estimators.analytic]``; the
+    fallbacks then apply (a common scale of every deviation does not change how the screen ranks sets).
+    """
     analytic = config.estimators.analytic
     montecarlo = config.estimators.montecarlo
-    distribution = analytic.distribution or (montecarlo.distribution if montecarlo is not None else "normal")
-    k = analytic.k if analytic.k is not None else (montecarlo.k if montecarlo is not None else 1.0)
+    own_distribution = analytic.distribution if analytic is not None else None
+    own_k = analytic.k if analytic is not None else None
+    distribution = own_distribution or (montecarlo.distribution if montecarlo is not None else "normal")
+    k = own_k if own_k is not None else (montecarlo.k if montecarlo is not None else 1.0)
     return distribution, k
 
 
@@ -282,7 +287,8 @@ def _summaries(resolved: ResolvedStudy) -> tuple[tuple[FactorSummary, ...], Pose
         sources=resolved.pose_sources,
         joints=joints,
         position=np.array(resolved.poses.position),
-        rpy_deg=np.degrees(rpy_angles(np.asarray(resolved.poses.rotation))),
+        rpy_deg=resolved.nominal_rpy_deg,
+        rpy_inflation=resolved.rpy_inflation,
     )
     tolerances = np.array(resolved.inner.tolerances, dtype=float)
     for column, factor in enumerate(resolved.factors):

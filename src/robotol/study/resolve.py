@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -29,11 +30,12 @@ from robotol.errors import RobotolError, StudyFileError
 from robotol.evaluate.poses import NominalPoses, joint_poses
 from robotol.kinematics import Robot, load_robot, robot_from_mapping
 from robotol.kinematics.inverse import inverse_kinematics, length_scale
-from robotol.kinematics.metrics import rotation_from_rpy
+from robotol.kinematics.metrics import rotation_from_rpy, rpy_angles
 from robotol.study.checks import AUTO, FULL_FACTORIAL, RESPONSES_OF_MEASURE, factor_names, parameter_kind
 from robotol.study.iso9283_section import check_iso9283
 from robotol.study.loader import StudyFile
 from robotol.study.problems import format_value
+from robotol.study.rpy_check import rpy_inflation_of_poses
 from robotol.study.schema import AnalysisSection
 
 MIN_RELATIVE_TOLERANCE = 1e-12
@@ -99,6 +101,9 @@ class ResolvedStudy:
         One per response, in the order of ``responses``: the settings each response is analysed with.
     inner_placement : Placement or None
         The inner design's alias structure and repeated runs (:func:`inner_placement`).
+    rpy_inflation : ndarray (P,) or None
+        When orientation is measured with ``"rpy"``: how much that metric overstates the rotation at each pose
+        (:func:`robotol.study.rpy_check.rpy_inflation_of_poses`); None otherwise.
     """
 
     study: StudyFile
@@ -115,11 +120,17 @@ class ResolvedStudy:
     interactions: tuple[tuple[str, str], ...]
     analysis_plans: tuple[AnalysisPlan, ...] = ()
     inner_placement: Placement | None = None
+    rpy_inflation: np.ndarray | None = None
 
     @property
     def factor_names(self) -> tuple[str, ...]:
         """Display names of the factors."""
         return tuple(factor.name for factor in self.factors)
+
+    @property
+    def nominal_rpy_deg(self) -> np.ndarray:
+        """Nominal roll, pitch, yaw (phi, Gamma, psi of Rz Ry Rx) of the poses, degrees, (P, 3)."""
+        return np.degrees(rpy_angles(np.asarray(self.poses.rotation)))
 
     def analysis_plan(self, response: str) -> AnalysisPlan:
         """The :class:`AnalysisPlan` of ``response``; raises :class:`RobotolError` listing the studied responses."""
@@ -165,6 +176,11 @@ def resolve_study(study: StudyFile) -> ResolvedStudy:
         interactions=interactions,
         analysis_plans=plans,
         inner_placement=inner_placement(study, inner),
+        rpy_inflation=(
+            rpy_inflation_of_poses(robot, poses, factors, noise)
+            if "orientation" in responses and config.responses.orientation_metric == "rpy"
+            else None
+        ),
     )
 
 
@@ -413,14 +429,32 @@ def _interaction_pairs(study: StudyFile, factors: tuple[ToleranceFactor, ...]) -
 
 
 def inner_placement(study: StudyFile, inner: InnerDesign) -> Placement:
-    """The alias structure and repeated runs of the study's inner design, with how its columns were chosen."""
+    """The alias structure and repeated runs of the study's inner design, with how its columns were chosen.
+
+    A full factorial has no aliases and no repeated runs by construction: describing them would cost time and
+    memory growing with 4^F (minutes and gigabytes at 18 factors) to find nothing, so it is not described.
+    The catalogue's orthogonal arrays (at most 81 runs) keep the description small.
+    """
     section = study.config.design.inner
+    if section.array == FULL_FACTORIAL:
+        pairs = tuple(_interaction_pairs(study, inner.factors))
+        return Placement(
+            array=inner.array,
+            columns=tuple(int(column) for column in inner.columns),
+            interactions=pairs,
+            interaction_columns=tuple(() for _ in pairs),
+            aliases=(),
+            main_effect_aliasings=0,
+            interaction_aliasings=0,
+            resolution=None,
+            resolution_exact=True,
+            duplicate_runs=0,
+            method="full-factorial",
+        )
     placement = describe_placement(
         inner.array, inner.columns, _interaction_pairs(study, inner.factors), names=inner.factor_names
     )
-    if section.array == FULL_FACTORIAL:
-        method = "full-factorial"
-    elif section.array == AUTO:
+    if section.array == AUTO:
         method = "smallest"
     elif section.columns is not None:
         method = "given"
@@ -513,6 +547,39 @@ def _dry_run_analysis(
     names = factor_names(study.config)
     placeholder = np.arange(inner.cases, dtype=float) ** 1.5
     design_pairs = [list(pair) for pair in study.config.design.inner.interactions]
+    full_factorial = study.config.design.inner.array == FULL_FACTORIAL
+    # A full factorial fits every main effect and two-factor interaction: only the pooling can fail there, and
+    # each placeholder ANOVA of a large one costs seconds.
+    if not full_factorial:
+        _check_fits(study, inner, names, placeholder, design_pairs, settings, response)
+    if not settings.pool:
+        return
+    pool_path = analysis.source_of(response, "pool")
+    model = [list(pair) for pair in interactions]
+    try:
+        anova(inner.levels, placeholder, names, model, pool=list(settings.pool))
+    except RobotolError as combined:
+        # Name the one term that cannot be pooled, if one alone cannot; else the combination.
+        for index, term in enumerate(settings.pool):
+            try:
+                anova(inner.levels, placeholder, names, model, pool=[term])
+            except RobotolError as error:
+                raise study.error((*pool_path, index), str(error)) from None
+        # Each term can be pooled on its own and yet not all together (pooling every term leaves nothing to test).
+        raise study.error(pool_path, f"got {format_value(list(settings.pool))}; {combined}") from None
+
+
+def _check_fits(
+    study: StudyFile,
+    inner: InnerDesign,
+    names: Sequence[str],
+    placeholder: np.ndarray,
+    design_pairs: list[list[str]],
+    settings: AnalysisSection,
+    response: str,
+) -> None:
+    """The design's and the analysis' interactions can be fitted on ``inner``; else a located error."""
+    analysis = study.config.analysis
     try:
         anova(inner.levels, placeholder, names, design_pairs, pool=[], auto_pool=False)
     except RobotolError as error:
@@ -537,17 +604,6 @@ def _dry_run_analysis(
                 "[analysis] interactions do not change the design: list it in design.inner.interactions, "
                 "whose columns are kept free of the main effects",
             ) from None
-    pool_path = analysis.source_of(response, "pool")
-    for index, term in enumerate(settings.pool):
-        try:
-            anova(inner.levels, placeholder, names, [list(pair) for pair in interactions], pool=[term])
-        except RobotolError as error:
-            raise study.error((*pool_path, index), str(error)) from None
-    # Each term can be pooled on its own and yet not all together (pooling every term leaves nothing to test).
-    try:
-        anova(inner.levels, placeholder, names, [list(pair) for pair in interactions], pool=list(settings.pool))
-    except RobotolError as error:
-        raise study.error(pool_path, f"got {format_value(list(settings.pool))}; {error}") from None
 
 
 def _check_optimize(study: StudyFile, factors: tuple[ToleranceFactor, ...]) -> None:
