@@ -23,6 +23,7 @@ Public names: ``SobolIndices``, ``sobol_indices``, ``RankAgreement``, ``rank_agr
 
 from __future__ import annotations
 
+import inspect
 import itertools
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -101,6 +102,13 @@ def _readonly(array: np.ndarray) -> np.ndarray:
     return result
 
 
+def _generator_keyword(function) -> str:
+    """The keyword a scipy function takes its random generator by: ``rng`` (scipy >= 1.15) or ``random_state``."""
+    # The oldest supported scipy (1.11) knows only `random_state`; both use a Generator as given, so the numbers are
+    # the same whichever keyword the installed scipy has.
+    return "rng" if "rng" in inspect.signature(function).parameters else "random_state"
+
+
 def sobol_indices(
     robot,
     poses: NominalPoses,
@@ -163,7 +171,8 @@ def sobol_indices(
         first = total = np.ones((poses.count, 1))
         evaluations = 0
     else:
-        outcome = stats.sobol_indices(func=error_of, n=int(samples), dists=dists, rng=np.random.default_rng(seed))
+        generator = {_generator_keyword(stats.sobol_indices): np.random.default_rng(seed)}
+        outcome = stats.sobol_indices(func=error_of, n=int(samples), dists=dists, **generator)
         first = np.asarray(outcome.first_order, dtype=float).reshape(poses.count, len(names))
         total = np.asarray(outcome.total_order, dtype=float).reshape(poses.count, len(names))
         evaluations = int(samples) * (len(names) + 2) * poses.count
