@@ -15,6 +15,7 @@ Public names
 ``analytic_estimate(robot, cases, poses, *, distribution="normal", k=1.0, correlation=None,
 response="position", orientation_metric="rpy") -> AnalyticEstimate``;
 ``deviation_variances(tolerances, distribution, k) -> ndarray (cases, F)``;
+``deviation_covariances(variances, correlation) -> ndarray (cases, F, F)``; ``check_correlation(correlation, F)``;
 ``response_jacobian(robot, poses, response, metric) -> ndarray (P, 3, 4n)``.
 """
 
@@ -38,7 +39,14 @@ def deviation_variances(tolerances: np.ndarray, distribution: str, k: float) -> 
     return second_moment(distribution, k) * np.square(np.asarray(tolerances, dtype=float))
 
 
-def _check_correlation(correlation: np.ndarray | None, factors: int) -> np.ndarray:
+def deviation_covariances(variances: np.ndarray, correlation: np.ndarray) -> np.ndarray:
+    """Covariance matrices (cases, F, F) ``D R D`` of the deviations, D = diag(sqrt(variances (cases, F)))."""
+    deviation = np.sqrt(variances)
+    return deviation[:, :, np.newaxis] * correlation[np.newaxis] * deviation[:, np.newaxis, :]
+
+
+def check_correlation(correlation: np.ndarray | None, factors: int) -> np.ndarray:
+    """The correlation matrix (F, F) of the deviations, validated; the identity when ``None``."""
     if correlation is None:
         return np.eye(factors)
     matrix = np.array(correlation, dtype=float)
@@ -102,13 +110,12 @@ def analytic_estimate(
     distribution, k = check_distribution(distribution, k)
     tolerances = np.asarray(cases.tolerances)
     factors = tolerances.shape[1]
-    matrix = _check_correlation(correlation, factors)
+    matrix = check_correlation(correlation, factors)
     indices = parameter_flat_indices(robot, cases.parameters)
     jacobian = response_jacobian(robot, poses, response, metric)[..., indices]  # (P, 3, F)
     gram = np.einsum("pif,pig->pfg", jacobian, jacobian)  # J^T J per pose
     variances = deviation_variances(tolerances, distribution, k)
-    deviation = np.sqrt(variances)
-    covariance = deviation[:, :, np.newaxis] * matrix[np.newaxis] * deviation[:, np.newaxis, :]  # (C, F, F)
+    covariance = deviation_covariances(variances, matrix)
     mean_square = np.einsum("pfg,cfg->cp", gram, covariance)
     return AnalyticEstimate(
         method="analytic",

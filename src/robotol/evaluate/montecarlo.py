@@ -12,6 +12,10 @@ of y, y^2 and y^4 are formed per block (a contiguous pairwise sum) and added blo
 is a whole number of blocks, so the same seed gives bit-identical results whatever the chunk size or memory
 budget, and the first N samples of a longer run are those of a shorter one.
 
+Population statistics. Given an upper ``limit`` on the error, the same pass counts the population against it
+(:mod:`robotol.evaluate.population`: yields, quantiles, histograms, capability) block by block, so they too are
+bit-identical whatever the chunking.
+
 Common random numbers (the default, as in the paper): every case scales the same standard draws by its own
 tolerances, so differences between cases are not blurred by sampling noise.
 
@@ -19,7 +23,9 @@ Public names
 ------------
 ``montecarlo_estimate(robot, cases, poses, *, samples=10_000, distribution="normal", k=1.0, seed=0,
 common_random_numbers=True, response="position", orientation_metric="rpy", confidence=0.95,
-memory_bytes=..., chunk_samples=None, progress=None) -> MonteCarloEstimate``; ``BLOCK_SAMPLES``;
+memory_bytes=..., chunk_samples=None, progress=None, limit=None, spec_poses=None, population_bytes=...)
+-> MonteCarloEstimate``;
+``BLOCK_SAMPLES``;
 ``chunk_plan(cases, poses, n_joints, memory_bytes, chunk_samples=None) -> (samples per chunk, cases per group)``.
 """
 
@@ -37,6 +43,7 @@ from robotol.design.inner import InnerDesign
 from robotol.errors import RobotolError
 from robotol.evaluate._batch import DEFAULT_MEMORY_BYTES, bytes_per_evaluation, check_memory, evaluate_deviations
 from robotol.evaluate.distributions import check_distribution, standard_multipliers
+from robotol.evaluate.population import PopulationAccumulator, population_statistics
 from robotol.evaluate.poses import NominalPoses
 from robotol.evaluate.responses import check_response, response_unit
 from robotol.evaluate.results import MonteCarloEstimate
@@ -105,6 +112,9 @@ def montecarlo_estimate(
     memory_bytes: int = DEFAULT_MEMORY_BYTES,
     chunk_samples: int | None = None,
     progress: Callable[[int, int], None] | None = None,
+    limit: float | None = None,
+    spec_poses: np.ndarray | None = None,
+    population_bytes: int = DEFAULT_MEMORY_BYTES,
 ) -> MonteCarloEstimate:
     """Per-case, per-pose S/N from ``samples`` sampled deviation sets per case.
 
@@ -133,6 +143,14 @@ def montecarlo_estimate(
         Force the chunk length (rounded up to whole blocks); results do not depend on it.
     progress : callable, optional
         Called as ``progress(done, total)`` with samples per case done and ``samples``, after each chunk.
+    limit : float, optional
+        Upper spec limit on the error (response unit); given, ``population`` holds the population statistics.
+    spec_poses : ndarray (P,) bool, optional
+        The poses where ``limit`` applies (default: every pose).
+    population_bytes : int
+        The whole population is kept for exact quantiles when cases x samples x poses floats fit this budget;
+        otherwise (0: always) quantiles come from fine histograms. Separate from ``memory_bytes`` so that the
+        chunking never changes a result.
 
     Returns
     -------
@@ -143,12 +161,19 @@ def montecarlo_estimate(
     distribution, k = check_distribution(distribution, k)
     samples, seed, confidence = _check_options(samples, seed, confidence)
     memory_bytes = check_memory(memory_bytes)
+    if not isinstance(population_bytes, int | np.integer) or population_bytes < 0:
+        raise RobotolError(f"population_bytes must be a non-negative integer; got {population_bytes!r}")
     tolerances = np.asarray(cases.tolerances)
     case_count, factors = tolerances.shape
     indices = parameter_flat_indices(robot, cases.parameters)
     per_chunk, group = chunk_plan(case_count, poses.count, robot.n_joints, memory_bytes, chunk_samples)
     common = bool(common_random_numbers)
     sums = np.zeros((3, case_count, poses.count))  # sum of y, y^2, y^4
+    population = None
+    if limit is not None:
+        population = PopulationAccumulator(
+            case_count, samples, poses.count, limit, spec_poses, memory_bytes=population_bytes
+        )
     blocks = math.ceil(samples / BLOCK_SAMPLES)
     blocks_per_chunk = per_chunk // BLOCK_SAMPLES
     for first_block in range(0, blocks, blocks_per_chunk):
@@ -172,6 +197,8 @@ def montecarlo_estimate(
                 sums[0, start:stop] += np.sum(block, axis=-1)
                 sums[1, start:stop] += np.sum(square, axis=-1)
                 sums[2, start:stop] += np.sum(square * square, axis=-1)
+                if population is not None:
+                    population.add(start, errors[:, offset : offset + count, :])
                 offset += count
         if progress is not None:
             progress(min(samples, chunk_blocks.stop * BLOCK_SAMPLES), samples)
@@ -204,4 +231,13 @@ def montecarlo_estimate(
         sn_low=sn - half_width,
         sn_high=sn + half_width,
         mean_error=mean_error,
+        population=None
+        if population is None
+        else population_statistics(
+            population.total(),
+            confidence=confidence,
+            pose_mean=mean_error,
+            pose_mean_square=mean_square,
+            stored=population.stored,
+        ),
     )

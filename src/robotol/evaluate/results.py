@@ -22,6 +22,7 @@ from typing import Literal, get_args
 
 import numpy as np
 
+from robotol.evaluate.population import PopulationStatistics
 from robotol.evaluate.sn import sn_from_mean_square
 
 EstimatorName = Literal["taguchi", "montecarlo", "analytic"]
@@ -141,6 +142,8 @@ class MonteCarloEstimate(Estimate):
         Confidence interval on ``sn`` (delta method: half-width z * 10 / ln 10 * se / mean_square), dB.
     mean_error : ndarray (cases, poses)
         Sample mean of y (not used by the S/N).
+    population : PopulationStatistics or None
+        Yield, quantiles and capability against the ``limit`` given to the estimator (``None`` without one).
     """
 
     distribution: str
@@ -153,6 +156,7 @@ class MonteCarloEstimate(Estimate):
     sn_low: np.ndarray
     sn_high: np.ndarray
     mean_error: np.ndarray
+    population: PopulationStatistics | None = None
 
 
 @dataclass(frozen=True, eq=False)
