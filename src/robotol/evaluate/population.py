@@ -340,6 +340,8 @@ class PopulationStatistics:
         Error quantiles per pose.
     worst_quantiles : ndarray (cases, Q)
         Quantiles of the worst spec pose's error per robot.
+    pooled_quantiles : ndarray (cases, Q)
+        Quantiles of the error over every (robot, spec pose) pair.
     maximum : ndarray (cases, P)
         Largest error seen per pose; ``worst_maximum`` (cases,) over the spec poses.
     quantile_method : {"exact", "histogram"}
@@ -367,6 +369,7 @@ class PopulationStatistics:
     quantile_levels: tuple[float, ...]
     quantiles: np.ndarray
     worst_quantiles: np.ndarray
+    pooled_quantiles: np.ndarray
     maximum: np.ndarray
     worst_maximum: np.ndarray
     quantile_method: str
@@ -407,10 +410,13 @@ def population_statistics(
     if stored is not None:
         quantiles = _exact_quantiles(np.moveaxis(stored, 1, -1))
         worst_quantiles = _exact_quantiles(worst_errors(stored, counts.spec_poses))
+        pooled_quantiles = _exact_quantiles(stored[:, :, counts.spec_poses].reshape(stored.shape[0], -1))
         method, resolution = "exact", 0.0
     else:
         quantiles = _histogram_quantiles(counts.histogram, bins, counts.maximum, samples)
         worst_quantiles = _histogram_quantiles(counts.worst_histogram, bins, worst_maximum, samples)
+        pooled = np.sum(counts.histogram[:, counts.spec_poses], axis=1)
+        pooled_quantiles = _histogram_quantiles(pooled, bins, worst_maximum, samples * int(counts.spec_poses.sum()))
         method, resolution = "histogram", bins.relative_resolution
     correction = samples / (samples - 1) if samples > 1 else math.nan
     pose_sigma = np.sqrt(np.maximum(pose_mean_square - pose_mean**2, 0.0) * correction)
@@ -433,6 +439,7 @@ def population_statistics(
         quantile_levels=QUANTILE_LEVELS,
         quantiles=quantiles,
         worst_quantiles=worst_quantiles,
+        pooled_quantiles=pooled_quantiles,
         maximum=counts.maximum,
         worst_maximum=worst_maximum,
         quantile_method=method,

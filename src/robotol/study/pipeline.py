@@ -18,8 +18,10 @@ from robotol.design.factors import ToleranceCases
 from robotol.design.inner import InnerDesign
 from robotol.errors import RobotolError
 from robotol.evaluate.analytic import analytic_estimate
+from robotol.evaluate.analytic_yield import analytic_yield
 from robotol.evaluate.distributions import second_moment
 from robotol.evaluate.montecarlo import montecarlo_estimate
+from robotol.evaluate.population import PopulationStatistics
 from robotol.evaluate.taguchi import taguchi_estimate
 from robotol.kinematics import rpy_angles
 from robotol.study.loader import StudyFile, read_study, study_from_config
@@ -35,6 +37,7 @@ from robotol.study.result import (
     aggregate_sn,
 )
 from robotol.study.schema import StudyConfig
+from robotol.study.spec_result import SpecResult, spec_response
 from robotol.study.tightening import direct_tightening
 from robotol.study.zero_error import guard_zero_error
 
@@ -100,8 +103,13 @@ def _estimate(
     response: str,
     progress: _Progress,
     cases: InnerDesign | ToleranceCases | None = None,
+    populations: dict[str, PopulationStatistics] | None = None,
 ) -> SNEstimate:
-    """One estimator's S/N of ``response`` at the inner design's cases (or at the given tolerance ``cases``)."""
+    """One estimator's S/N of ``response`` at the inner design's cases (or at the given tolerance ``cases``).
+
+    With ``populations`` given and a ``[spec]`` limit on ``response``, the Monte Carlo pass also counts the
+    population against it and stores the statistics there under ``response``.
+    """
     config = resolved.study.config
     metric = config.responses.orientation_metric
     robot, poses = resolved.robot, resolved.poses
@@ -125,6 +133,7 @@ def _estimate(
         progress.advance(result.evaluations)
     elif estimator == "montecarlo":
         section = config.estimators.montecarlo
+        limit = resolved.spec_limit(response) if populations is not None else None
         result = montecarlo_estimate(
             robot,
             cases,
@@ -138,7 +147,11 @@ def _estimate(
             orientation_metric=metric,
             confidence=section.confidence,
             progress=progress.partial(cases.cases * poses.count),
+            limit=None if limit is None else limit.limit,
+            spec_poses=None if limit is None else limit.spec_poses,
         )
+        if limit is not None and populations is not None and result.population is not None:
+            populations[response] = result.population
         sn_low, sn_high = result.sn_low, result.sn_high
         draws = "common random numbers" if section.common_random_numbers else "independent draws per case"
         settings = (
@@ -335,9 +348,10 @@ def run_study(
     resolved = load_study(path_or_config)
     tracker = _Progress(progress, planned_evaluations(resolved))
     estimates = []
+    populations: dict[str, PopulationStatistics] = {}
     for response in resolved.responses:
         for estimator in resolved.estimators:
-            estimates.append(_estimate(resolved, estimator, response, tracker))
+            estimates.append(_estimate(resolved, estimator, response, tracker, populations=populations))
     estimates = tuple(estimates)
     analyses = tuple(_analyse(resolved, estimate, estimates) for estimate in estimates)
     factors, poses, design = _summaries(resolved)
@@ -358,4 +372,29 @@ def run_study(
         estimates=estimates,
         analyses=analyses,
         primary_estimator=resolved.analysis_estimator,
+        spec=_spec(resolved, populations),
     )
+
+
+def _spec(resolved: ResolvedStudy, populations: dict[str, PopulationStatistics]) -> SpecResult | None:
+    """The cases' yield against ``[spec]``: the Monte Carlo populations beside the first-order yield per pose.
+
+    The first-order yield uses the Monte Carlo deviations' distribution and k, so the two figures are comparable.
+    """
+    if not resolved.spec_limits:
+        return None
+    section = resolved.study.config.estimators.montecarlo
+    responses = []
+    for limit in resolved.spec_limits:
+        first_order = analytic_yield(
+            resolved.robot,
+            resolved.inner,
+            resolved.poses,
+            limit.limit,
+            distribution=section.distribution,
+            k=section.k,
+            response=limit.response,
+            orientation_metric=resolved.study.config.responses.orientation_metric,
+        )
+        responses.append(spec_response(limit, populations[limit.response], first_order, resolved.poses.names))
+    return SpecResult(tuple(responses))

@@ -34,6 +34,7 @@ from robotol.study.checks import AUTO, FULL_FACTORIAL, RESPONSES_OF_MEASURE, fac
 from robotol.study.loader import StudyFile
 from robotol.study.problems import format_value
 from robotol.study.schema import AnalysisSection
+from robotol.study.spec import ResponseLimit, resolve_spec
 
 MAX_ROBOT_LENGTH = 1e100
 """Largest link length, prismatic range or base/tool offset of a study's robot (its length unit), as for the
@@ -98,6 +99,8 @@ class ResolvedStudy:
         One per response, in the order of ``responses``: the settings each response is analysed with.
     inner_placement : Placement or None
         The inner design's alias structure and repeated runs (:func:`inner_placement`).
+    spec_limits : tuple of ResponseLimit
+        The ``[spec]`` limits, one per response with a limit (:mod:`robotol.study.spec`); empty without one.
     """
 
     study: StudyFile
@@ -114,11 +117,16 @@ class ResolvedStudy:
     interactions: tuple[tuple[str, str], ...]
     analysis_plans: tuple[AnalysisPlan, ...] = ()
     inner_placement: Placement | None = None
+    spec_limits: tuple[ResponseLimit, ...] = ()
 
     @property
     def factor_names(self) -> tuple[str, ...]:
         """Display names of the factors."""
         return tuple(factor.name for factor in self.factors)
+
+    def spec_limit(self, response: str) -> ResponseLimit | None:
+        """The ``[spec]`` limit of ``response``, or ``None``."""
+        return next((item for item in self.spec_limits if item.response == response), None)
 
     def analysis_plan(self, response: str) -> AnalysisPlan:
         """The :class:`AnalysisPlan` of ``response``; raises :class:`RobotolError` listing the studied responses."""
@@ -148,6 +156,7 @@ def resolve_study(study: StudyFile) -> ResolvedStudy:
     reference = _reference_case(study, inner, ("analysis", "reference_case"), config.analysis.reference_case)
     interactions = _anova_interactions(config, config.analysis)
     _check_optimize(study, factors)
+    spec_limits = resolve_spec(study, robot, poses, responses, estimators)
     return ResolvedStudy(
         study=study,
         robot=robot,
@@ -163,6 +172,7 @@ def resolve_study(study: StudyFile) -> ResolvedStudy:
         interactions=interactions,
         analysis_plans=plans,
         inner_placement=inner_placement(study, inner),
+        spec_limits=spec_limits,
     )
 
 

@@ -30,6 +30,7 @@ from robotol.design.assignment import Alias
 from robotol.errors import RobotolError, StudyFileError
 from robotol.evaluate.sn import sn_from_mean_square
 from robotol.study.schema import StudyConfig
+from robotol.study.spec_result import SpecResult
 from robotol.study.tightening import DirectTighteningChoice, TighteningBasis
 
 RESULT_FORMAT = "robotol-study-result/1"
@@ -280,6 +281,9 @@ class StudyResult:
         One per response and estimator.
     primary_estimator : str
         The estimator the analysis headline uses (``[analysis] estimator``).
+    spec : SpecResult or None
+        The cases' yield against ``[spec]`` (``None`` without one); results.json holds it in its own form
+        (:meth:`SpecResult.to_json_data`).
     """
 
     config: StudyConfig
@@ -296,6 +300,7 @@ class StudyResult:
     estimates: tuple[SNEstimate, ...]
     analyses: tuple[StudyAnalysis, ...]
     primary_estimator: str
+    spec: SpecResult | None = None
 
     @property
     def responses(self) -> tuple[str, ...]:
@@ -377,6 +382,8 @@ class StudyResult:
 def _to_json(value: Any) -> Any:
     if isinstance(value, StudyConfig):
         return value.to_mapping()
+    if isinstance(value, SpecResult):
+        return _to_json(value.to_json_data())
     if dataclasses.is_dataclass(value) and not isinstance(value, type):
         return {field.name: _to_json(getattr(value, field.name)) for field in dataclasses.fields(value)}
     if isinstance(value, np.ndarray):
@@ -437,6 +444,8 @@ def _from_json(hint: Any, value: Any) -> Any:
         return _from_json(members[0], value) if len(members) == 1 else value
     if hint is StudyConfig:
         return StudyConfig.from_mapping(value)
+    if hint is SpecResult:
+        return SpecResult.from_json_data(value)
     if isinstance(hint, type) and dataclasses.is_dataclass(hint):
         hints = typing.get_type_hints(hint)
         fields = {field.name for field in dataclasses.fields(hint) if field.init}

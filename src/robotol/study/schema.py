@@ -22,6 +22,7 @@ from typing import Annotated, Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 from robotol.study.optimize_section import OptimizeSection
+from robotol.study.spec_section import SpecSection
 
 SCHEMA_VERSION = 1
 ESTIMATOR_NAMES: tuple[str, ...] = ("taguchi", "montecarlo", "analytic")
@@ -301,6 +302,7 @@ class StudyConfig(_Section):
     estimators: EstimatorsSection = Field(default_factory=_default_estimators)
     analysis: AnalysisSection = AnalysisSection()
     optimize: OptimizeSection | None = None
+    spec: SpecSection | None = None
 
     @field_validator("schema_version")
     @classmethod

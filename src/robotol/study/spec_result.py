@@ -1,0 +1,343 @@
+"""The yield of a study's cases against its ``[spec]``: typed results and their results.json form.
+
+Per response with a limit and per case of the inner design: the Monte Carlo yield at every spec pose at once with
+its Clopper-Pearson interval and ppm out of spec, the yield at each spec pose beside the first-order (analytic)
+yield there, quantiles of the error per pose, over every (robot, spec pose) pair ("quantiles") and of the worst
+spec pose per robot ("worst_pose_quantiles"), the capability index, and a
+coarse histogram of the worst-pose error (the fine one rebinned, 20 log-spaced bins per decade). Limits,
+quantiles and histogram edges are in the spec's unit.
+
+results.json form (:meth:`SpecResult.to_json_data`)::
+
+    "spec": {"position": {"limit": f, "unit": str, "cases": [{"case": int, "yield": f, "yield_low": f,
+             "yield_high": f, "samples": int, "ppm_out": f, "per_pose": {pose: {"yield": f, "yield_low": f,
+             "yield_high": f, "analytic_yield": f, ...}}, "quantiles": {"0.5": f, ..., "0.9973": f, "max": f},
+             "worst_pose_quantiles": {...}, "capability": f, ...}], ...}, "orientation": {...}}
+
+Public names: ``CAPABILITY_DEFINITION``, ``PoseYield``, ``SpecCase``, ``SpecResponse``, ``SpecResult``,
+``spec_response(limit, population, analytic)``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from robotol.evaluate.analytic_yield import AnalyticYield
+from robotol.evaluate.population import PopulationStatistics
+from robotol.study.spec import ResponseLimit
+
+CAPABILITY_DEFINITION = (
+    "Cpu = (limit - mean) / (3 sigma) of the worst spec pose's error per robot; an error norm is not normal "
+    "(positive, skewed), so Cpu is a convention for comparison and the yield is the fact"
+)
+COARSE_PER_DECADE = 20
+"""Bins per decade of the reported worst-pose histogram."""
+
+
+def _number(value: float) -> float | None:
+    value = float(value)
+    if math.isnan(value):
+        return None
+    return value if math.isfinite(value) else ("inf" if value > 0 else "-inf")  # type: ignore[return-value]
+
+
+def _float(value: Any) -> float:
+    return math.nan if value is None else float(value)
+
+
+@dataclass(frozen=True)
+class PoseYield:
+    """One spec pose of one case: Monte Carlo yield and interval, first-order yield, quantiles (spec unit)."""
+
+    pose: str
+    yield_fraction: float
+    yield_low: float
+    yield_high: float
+    analytic_yield: float
+    quantiles: tuple[float, ...]
+    maximum: float
+    capability: float
+
+
+@dataclass(frozen=True)
+class SpecCase:
+    """One case against one response's limit (see the module docstring for the fields' meaning)."""
+
+    case: int
+    yield_fraction: float
+    yield_low: float
+    yield_high: float
+    samples: int
+    ppm_out: float
+    per_pose: tuple[PoseYield, ...]
+    quantiles: tuple[float, ...]
+    maximum: float
+    worst_pose_quantiles: tuple[float, ...]
+    worst_pose_maximum: float
+    capability: float
+    analytic_worst_pose_yield: float
+    histogram: tuple[int, ...]
+    histogram_below: int
+    histogram_above: int
+
+    @property
+    def worst_pose_cdf(self) -> np.ndarray:
+        """Fraction of robots whose worst-pose error is at or below each histogram edge (edges + 1,)."""
+        counts = np.concatenate([[self.histogram_below], np.cumsum(self.histogram) + self.histogram_below])
+        return counts / self.samples
+
+
+@dataclass(frozen=True)
+class SpecResponse:
+    """One response's limit and every case's yield against it.
+
+    Attributes
+    ----------
+    response : str
+    limit : float
+        In ``unit``.
+    unit : str
+    poses : tuple of str
+        The spec poses.
+    confidence : float
+        Level of the yield intervals (the Monte Carlo confidence).
+    quantile_levels : tuple of float
+    quantile_method : {"exact", "histogram"}
+    quantile_resolution : float
+        Relative; 0 when exact.
+    capability_definition : str
+    histogram_edges : tuple of float
+        Edges of the coarse worst-pose histograms, in ``unit``.
+    cases : tuple of SpecCase
+    """
+
+    response: str
+    limit: float
+    unit: str
+    poses: tuple[str, ...]
+    confidence: float
+    quantile_levels: tuple[float, ...]
+    quantile_method: str
+    quantile_resolution: float
+    capability_definition: str
+    histogram_edges: tuple[float, ...]
+    cases: tuple[SpecCase, ...]
+
+    def quantile_keys(self) -> tuple[str, ...]:
+        """The keys of the quantiles in results.json: ``"0.5"``, ..., ``"0.9973"``."""
+        return tuple(f"{level:g}" for level in self.quantile_levels)
+
+    def best_case(self) -> SpecCase:
+        """The case with the highest yield (the first of ties)."""
+        return max(self.cases, key=lambda case: case.yield_fraction)
+
+    def case_of(self, number: int) -> SpecCase:
+        """The case numbered ``number`` (1-based)."""
+        return self.cases[number - 1]
+
+    def to_json_data(self) -> dict[str, Any]:
+        keys = self.quantile_keys()
+
+        def quantiles(values: tuple[float, ...], maximum: float) -> dict[str, Any]:
+            return {**{key: _number(value) for key, value in zip(keys, values, strict=True)}, "max": _number(maximum)}
+
+        cases = []
+        for case in self.cases:
+            per_pose = {
+                pose.pose: {
+                    "yield": _number(pose.yield_fraction),
+                    "yield_low": _number(pose.yield_low),
+                    "yield_high": _number(pose.yield_high),
+                    "analytic_yield": _number(pose.analytic_yield),
+                    "quantiles": quantiles(pose.quantiles, pose.maximum),
+                    "capability": _number(pose.capability),
+                }
+                for pose in case.per_pose
+            }
+            cases.append(
+                {
+                    "case": case.case,
+                    "yield": _number(case.yield_fraction),
+                    "yield_low": _number(case.yield_low),
+                    "yield_high": _number(case.yield_high),
+                    "samples": case.samples,
+                    "ppm_out": _number(case.ppm_out),
+                    "per_pose": per_pose,
+                    "quantiles": quantiles(case.quantiles, case.maximum),
+                    "worst_pose_quantiles": quantiles(case.worst_pose_quantiles, case.worst_pose_maximum),
+                    "capability": _number(case.capability),
+                    "analytic_worst_pose_yield": _number(case.analytic_worst_pose_yield),
+                    "histogram": {
+                        "counts": list(case.histogram),
+                        "below": case.histogram_below,
+                        "above": case.histogram_above,
+                    },
+                }
+            )
+        return {
+            "limit": self.limit,
+            "unit": self.unit,
+            "poses": list(self.poses),
+            "confidence": self.confidence,
+            "quantile_method": self.quantile_method,
+            "quantile_resolution": self.quantile_resolution,
+            "capability_definition": self.capability_definition,
+            "histogram_edges": list(self.histogram_edges),
+            "cases": cases,
+        }
+
+    @classmethod
+    def from_json_data(cls, response: str, data: dict[str, Any]) -> SpecResponse:
+        levels = tuple(float(key) for key in data["cases"][0]["quantiles"] if key != "max") if data["cases"] else ()
+        keys = tuple(f"{level:g}" for level in levels)
+
+        def quantiles(entry: dict[str, Any]) -> tuple[tuple[float, ...], float]:
+            return tuple(_float(entry[key]) for key in keys), _float(entry["max"])
+
+        cases = []
+        for case in data["cases"]:
+            per_pose = []
+            for pose, entry in case["per_pose"].items():
+                values, maximum = quantiles(entry["quantiles"])
+                per_pose.append(
+                    PoseYield(
+                        pose=pose,
+                        yield_fraction=_float(entry["yield"]),
+                        yield_low=_float(entry["yield_low"]),
+                        yield_high=_float(entry["yield_high"]),
+                        analytic_yield=_float(entry["analytic_yield"]),
+                        quantiles=values,
+                        maximum=maximum,
+                        capability=_float(entry["capability"]),
+                    )
+                )
+            values, maximum = quantiles(case["quantiles"])
+            worst, worst_maximum = quantiles(case["worst_pose_quantiles"])
+            cases.append(
+                SpecCase(
+                    case=int(case["case"]),
+                    yield_fraction=_float(case["yield"]),
+                    yield_low=_float(case["yield_low"]),
+                    yield_high=_float(case["yield_high"]),
+                    samples=int(case["samples"]),
+                    ppm_out=_float(case["ppm_out"]),
+                    per_pose=tuple(per_pose),
+                    quantiles=values,
+                    maximum=maximum,
+                    worst_pose_quantiles=worst,
+                    worst_pose_maximum=worst_maximum,
+                    capability=_float(case["capability"]),
+                    analytic_worst_pose_yield=_float(case["analytic_worst_pose_yield"]),
+                    histogram=tuple(int(value) for value in case["histogram"]["counts"]),
+                    histogram_below=int(case["histogram"]["below"]),
+                    histogram_above=int(case["histogram"]["above"]),
+                )
+            )
+        return cls(
+            response=response,
+            limit=float(data["limit"]),
+            unit=str(data["unit"]),
+            poses=tuple(data["poses"]),
+            confidence=float(data["confidence"]),
+            quantile_levels=levels,
+            quantile_method=str(data["quantile_method"]),
+            quantile_resolution=float(data["quantile_resolution"]),
+            capability_definition=str(data["capability_definition"]),
+            histogram_edges=tuple(float(value) for value in data["histogram_edges"]),
+            cases=tuple(cases),
+        )
+
+
+@dataclass(frozen=True)
+class SpecResult:
+    """The yield against ``[spec]`` of every response with a limit, in the order position, orientation."""
+
+    responses: tuple[SpecResponse, ...]
+
+    def response(self, name: str) -> SpecResponse | None:
+        """The response's spec result, or ``None`` when it has no limit."""
+        return next((item for item in self.responses if item.response == name), None)
+
+    def to_json_data(self) -> dict[str, Any]:
+        """The results.json ``"spec"`` object, keyed by response."""
+        return {item.response: item.to_json_data() for item in self.responses}
+
+    @classmethod
+    def from_json_data(cls, data: dict[str, Any]) -> SpecResult:
+        """Read :meth:`to_json_data` back."""
+        return cls(tuple(SpecResponse.from_json_data(name, entry) for name, entry in data.items()))
+
+
+def _coarse_histogram(population: PopulationStatistics) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Edges (response unit), counts (cases, bins), below and above (cases,) of the worst-pose histograms."""
+    bins = population.counts.bins
+    fine = population.counts.worst_histogram  # (cases, count + 2)
+    group = bins.per_decade // COARSE_PER_DECADE
+    regular = fine[:, 1:-1].reshape(fine.shape[0], -1, group).sum(axis=2)
+    occupied = np.flatnonzero(regular.sum(axis=0))
+    first, last = (occupied[0], occupied[-1] + 1) if occupied.size else (0, 0)
+    edges = bins.edges[::group][first : last + 1]
+    below = fine[:, 0] + regular[:, :first].sum(axis=1)
+    above = fine[:, -1] + regular[:, last:].sum(axis=1)
+    return edges, regular[:, first:last], below, above
+
+
+def spec_response(
+    limit: ResponseLimit, population: PopulationStatistics, analytic: AnalyticYield, pose_names: tuple[str, ...]
+) -> SpecResponse:
+    """Collect one response's population statistics and first-order yields into its :class:`SpecResponse`."""
+    scale = limit.per_response_unit
+    edges, counts, below, above = _coarse_histogram(population)
+    indices = np.flatnonzero(limit.spec_poses)
+    cases = []
+    for case in range(population.yield_all.shape[0]):
+        per_pose = tuple(
+            PoseYield(
+                pose=pose_names[pose],
+                yield_fraction=float(population.yield_pose[case, pose]),
+                yield_low=float(population.yield_pose_low[case, pose]),
+                yield_high=float(population.yield_pose_high[case, pose]),
+                analytic_yield=float(analytic.yield_pose[case, pose]),
+                quantiles=tuple(float(value) * scale for value in population.quantiles[case, pose]),
+                maximum=float(population.maximum[case, pose]) * scale,
+                capability=float(population.capability_pose[case, pose]),
+            )
+            for pose in indices
+        )
+        cases.append(
+            SpecCase(
+                case=case + 1,
+                yield_fraction=float(population.yield_all[case]),
+                yield_low=float(population.yield_all_low[case]),
+                yield_high=float(population.yield_all_high[case]),
+                samples=int(population.samples),
+                ppm_out=float(population.ppm_out[case]),
+                per_pose=per_pose,
+                quantiles=tuple(float(value) * scale for value in population.pooled_quantiles[case]),
+                maximum=float(np.max(population.maximum[case, indices])) * scale,
+                worst_pose_quantiles=tuple(float(value) * scale for value in population.worst_quantiles[case]),
+                worst_pose_maximum=float(population.worst_maximum[case]) * scale,
+                capability=float(population.capability[case]),
+                analytic_worst_pose_yield=float(np.min(analytic.yield_pose[case, indices])),
+                histogram=tuple(int(value) for value in counts[case]),
+                histogram_below=int(below[case]),
+                histogram_above=int(above[case]),
+            )
+        )
+    return SpecResponse(
+        response=limit.response,
+        limit=limit.maximum,
+        unit=limit.unit,
+        poses=limit.pose_names,
+        confidence=population.confidence,
+        quantile_levels=population.quantile_levels,
+        quantile_method=population.quantile_method,
+        quantile_resolution=population.quantile_resolution,
+        capability_definition=CAPABILITY_DEFINITION,
+        histogram_edges=tuple(float(value) * scale for value in edges),
+        cases=tuple(cases),
+    )
