@@ -77,3 +77,11 @@ def test_planar3_findings_explain_the_distribution_offset():
         assert remainder < 0.01  # nearly linear here: after the offset, first order and the outer array agree
         line = next(line for line in lines if line.startswith(f"{response.capitalize()}: analytic"))
         assert f"the remainder, at most {remainder:.3f} dB, is nonlinearity." in line
+
+
+def test_puma_example_reports_its_yield():
+    result = _run_example(EXAMPLES / "puma560_workspace.toml")
+    spec = result.spec.response("position")
+    assert spec.limit == 0.4 and spec.unit == "mm" and len(spec.poses) == len(result.poses.names)
+    assert all(0.0 <= case.yield_low <= case.yield_fraction <= case.yield_high <= 1.0 for case in spec.cases)
+    assert any("% of robots within 0.4 mm at every pose" in line for line in findings(result))

@@ -1,7 +1,8 @@
 """The report's figures, drawn with matplotlib's Agg canvas (no pyplot, no global backend state) to PNG bytes.
 
 Public names: ``Figure`` (name, title, png), ``png_bytes(figure)``, ``sn_per_case_figure``,
-``main_effects_figure``, ``anova_contributions_figure``, ``sn_per_pose_figure``, ``study_figures(result)``.
+``main_effects_figure``, ``anova_contributions_figure``, ``sn_per_pose_figure``, ``yield_figure``,
+``spec_distribution_figure``, ``study_figures(result)``.
 """
 
 from __future__ import annotations
@@ -155,6 +156,94 @@ def sn_per_pose_figure(result: StudyResult, response: str, estimator: str) -> Fi
     return Figure(f"sn_per_pose_{response}_{estimator}", title, png_bytes(figure))
 
 
+MAX_DISTRIBUTION_PANELS = 64
+"""Cases drawn one panel each in the distribution figure; beyond it the figure overlays the CDFs."""
+
+
+def spec_distribution_figure(result: StudyResult, response: str) -> Figure:
+    """Per case: the histogram and CDF of the worst spec pose's error per robot, with the limit drawn."""
+    spec = result.spec.response(response)
+    edges = np.asarray(spec.histogram_edges)
+    cases = spec.cases
+    title = f"{response.capitalize()} error at the worst spec pose per robot, against {spec.limit:g} {spec.unit}"
+    if len(cases) > MAX_DISTRIBUTION_PANELS or edges.size < 2:
+        figure = MatplotlibFigure(figsize=(7.0, 4.0))
+        axes = figure.add_subplot()
+        for case in cases:
+            axes.step(edges, 100.0 * case.worst_pose_cdf, where="post", linewidth=0.8, alpha=0.6)
+        axes.axvline(spec.limit, color="#d62728", linewidth=1.2, label=f"limit {spec.limit:g} {spec.unit}")
+        axes.set_xscale("log")
+        axes.set_xlabel(f"worst-pose {response} error ({spec.unit})")
+        axes.set_ylabel("robots at or below (%)")
+        axes.legend(fontsize="small")
+        axes.grid(True, alpha=0.3)
+        axes.set_title(title + f" ({len(cases)} cases)", fontsize="medium")
+    else:
+        columns = min(len(cases), 4)
+        rows = math.ceil(len(cases) / columns)
+        figure = MatplotlibFigure(figsize=(2.6 * columns + 0.8, 2.0 * rows + 0.8))
+        grid = figure.subplots(rows, columns, squeeze=False, sharex=True)
+        widths = np.diff(edges)
+        for index, case in enumerate(cases):
+            axes = grid[index // columns][index % columns]
+            density = np.asarray(case.histogram, dtype=float) / max(case.samples, 1)
+            axes.bar(edges[:-1], 100.0 * density, width=widths, align="edge", color="#9ecae1", edgecolor="none")
+            axes.set_yticks([])
+            cdf_axes = axes.twinx()
+            cdf_axes.step(edges, 100.0 * case.worst_pose_cdf, where="post", color="#1f77b4", linewidth=1.0)
+            cdf_axes.set_ylim(0.0, 102.0)
+            cdf_axes.tick_params(labelsize="x-small")
+            axes.axvline(spec.limit, color="#d62728", linewidth=1.2)
+            axes.set_xscale("log")
+            axes.tick_params(labelsize="x-small")
+            axes.set_title(f"case {case.case}: {100.0 * case.yield_fraction:.1f} % within", fontsize="small")
+        for index in range(len(cases), rows * columns):
+            grid[index // columns][index % columns].set_visible(False)
+        figure.supxlabel(f"worst-pose {response} error ({spec.unit}, log scale); red: the limit", fontsize="small")
+        figure.supylabel("bars: histogram; line: robots at or below (%)", fontsize="small")
+        figure.suptitle(title, fontsize="medium")
+    figure.tight_layout()
+    return Figure(f"spec_distribution_{response}", title, png_bytes(figure))
+
+
+def yield_figure(result: StudyResult, response: str) -> Figure:
+    """Yield of every case (Monte Carlo with its interval) beside the first-order yield at the worst pose."""
+    spec = result.spec.response(response)
+    numbers = np.array([case.case for case in spec.cases])
+    values = np.array([case.yield_fraction for case in spec.cases]) * 100.0
+    low = np.array([case.yield_low for case in spec.cases]) * 100.0
+    high = np.array([case.yield_high for case in spec.cases]) * 100.0
+    analytic = np.array([case.analytic_worst_pose_yield for case in spec.cases]) * 100.0
+    figure = MatplotlibFigure(figsize=(max(6.0, 0.28 * numbers.size + 3.0), 3.8))
+    axes = figure.add_subplot()
+    axes.errorbar(
+        numbers,
+        values,
+        yerr=np.vstack([values - low, high - values]),
+        fmt="s",
+        color=_COLOURS["montecarlo"],
+        capsize=2,
+        label=f"Monte Carlo, every spec pose ({spec.confidence:.0%} interval)",
+    )
+    axes.plot(
+        numbers + 0.2,
+        analytic,
+        linestyle="none",
+        marker="^",
+        color=_COLOURS["analytic"],
+        label="first order, worst single pose",
+    )
+    axes.set_xlabel("case")
+    axes.set_ylabel(f"robots within {spec.limit:g} {spec.unit} (%)")
+    axes.set_xticks(numbers if numbers.size <= 40 else numbers[:: math.ceil(numbers.size / 40)])
+    axes.grid(True, alpha=0.3)
+    axes.legend(fontsize="small")
+    title = f"{response.capitalize()} yield per case against {spec.limit:g} {spec.unit}"
+    axes.set_title(title, fontsize="medium")
+    figure.tight_layout()
+    return Figure(f"yield_{response}", title, png_bytes(figure))
+
+
 def study_figures(result: StudyResult) -> tuple[Figure, ...]:
     """Every figure of the study report, in report order."""
     figures = []
@@ -166,4 +255,7 @@ def study_figures(result: StudyResult) -> tuple[Figure, ...]:
                 figures.append(anova_contributions_figure(analysis))
         if result.poses.joints.shape[0] > 1:
             figures.append(sn_per_pose_figure(result, response, result.primary_estimator_of(response)))
+        if result.spec is not None and result.spec.response(response) is not None:
+            figures.append(yield_figure(result, response))
+            figures.append(spec_distribution_figure(result, response))
     return tuple(figures)

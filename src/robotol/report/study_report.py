@@ -1,6 +1,7 @@
 """The report of one study run: findings first, then the tables and figures behind them; and the output files.
 
 Public names: ``study_document(result, figures=None) -> Document``, ``findings(result) -> tuple[str, ...]``,
+``spec_findings(result)``, ``spec_sentence(spec, case, every_pose)``, ``chosen_case(result, response)``,
 ``write_study_report(result, directory, *, force=False) -> Path``, ``REPORT_FILES``.
 """
 
@@ -29,6 +30,7 @@ from robotol.report.figures import Figure, study_figures
 from robotol.report.format import format_number
 from robotol.report.tables import csv_text
 from robotol.study.result import DeviationSpread, SNEstimate, StudyAnalysis, StudyResult, result_json_text
+from robotol.study.spec_result import SpecCase, SpecResponse
 from robotol.study.tables import (
     anova_table,
     cases_table,
@@ -38,6 +40,7 @@ from robotol.study.tables import (
     poses_table,
     response_table,
     result_tables,
+    spec_table,
     tightening_table,
 )
 from robotol.study.tightening import TightenedSet, TighteningBasis
@@ -223,11 +226,62 @@ def _comparison(response: str, other: SNEstimate, primary: SNEstimate) -> str:
     )
 
 
+def chosen_case(result: StudyResult, response: str) -> int | None:
+    """The case (1-based) of the design at the analysis's best level of every factor, if the design has it."""
+    settings = np.asarray(result.analysis(response).prediction.settings[0])
+    matches = np.flatnonzero(np.all(result.design.levels == settings, axis=1))
+    return int(matches[0]) + 1 if matches.size else None
+
+
+def spec_sentence(spec: SpecResponse, case: SpecCase, every_pose: bool) -> str:
+    """``case 5: 99.2 % of robots within 0.1 mm at every pose, 95 % interval [99.0, 99.4] %``."""
+    where = "at every pose" if every_pose else f"at {', '.join(spec.poses)}"
+    return (
+        f"case {case.case}: {_percent(case.yield_fraction)} % of robots within {spec.limit:g} {spec.unit} {where}, "
+        f"{100 * spec.confidence:g} % interval [{_percent(case.yield_low)}, {_percent(case.yield_high)}] %"
+    )
+
+
+def _percent(fraction: float) -> str:
+    """A yield in percent with enough digits to tell 99.99 % from 100 % (never rounded up to 100)."""
+    value = 100.0 * fraction
+    for digits in (1, 2, 3, 4):
+        text = f"{value:.{digits}f}"
+        if float(text) < 100.0 or fraction >= 1.0:
+            return text
+    return f"{value:.4f}"
+
+
+def spec_findings(result: StudyResult) -> list[str]:
+    """The yield of the best case and of the chosen case (the analysis's best levels) against each spec limit."""
+    lines = []
+    if result.spec is None:
+        return lines
+    for spec in result.spec.responses:
+        every_pose = len(spec.poses) == len(result.poses.names)
+        best = spec.best_case()
+        analysed = spec.response if spec.response in result.responses else result.responses[0]
+        chosen = chosen_case(result, analysed)
+        also = " (also the best level of every factor)" if chosen == best.case else ""
+        lines.append(
+            f"{spec.response.capitalize()} spec, best case{also}: {spec_sentence(spec, best, every_pose)} "
+            f"({best.samples} robots; first order at the worst pose {_percent(best.analytic_worst_pose_yield)} %; "
+            f"Cpu {best.capability:.2f})."
+        )
+        if chosen is not None and chosen != best.case:
+            lines.append(
+                f"{spec.response.capitalize()} spec, chosen case (the best level of every factor): "
+                f"{spec_sentence(spec, spec.case_of(chosen), every_pose)}."
+            )
+    return lines
+
+
 def findings(result: StudyResult) -> tuple[str, ...]:
     """The headline findings, one sentence each, from the primary estimator's analyses."""
     lines = []
     for response in result.responses:
         lines += _response_findings(result, result.analysis(response))
+    lines += spec_findings(result)
     lines += design_findings(result)
     if len(result.estimators) > 1:
         for response in result.responses:
@@ -323,6 +377,13 @@ def study_document(result: StudyResult, figures: tuple[Figure, ...] | None = Non
         key = f"sn_per_case_{response}"
         if key in by_name:
             blocks.append(FigureBlock(by_name[key]))
+    if result.spec is not None:
+        blocks.append(Heading("Against the spec"))
+        for spec in result.spec.responses:
+            blocks.append(TableBlock(spec_table(result, spec.response)))
+            for key in (f"yield_{spec.response}", f"spec_distribution_{spec.response}"):
+                if key in by_name:
+                    blocks.append(FigureBlock(by_name[key]))
     for response in result.responses:
         primary = result.analysis(response)
         blocks.append(Heading(f"Analysis of the {response} S/N ({primary.estimator})"))

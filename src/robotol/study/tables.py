@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 
 from robotol.analysis import percent_improvement
+from robotol.errors import RobotolError
 from robotol.study.result import StudyAnalysis, StudyResult
 from robotol.study.tightening import TightenedSet
 
@@ -115,18 +116,73 @@ def cases_table(result: StudyResult) -> ResultTable:
     columns += [Column(f"{factor.name} tolerance", factor.unit) for factor in result.factors]
     for estimate in result.estimates:
         columns.append(Column(f"{estimate.response} S/N {estimate.estimator}", "dB", "db"))
+    specs = result.spec.responses if result.spec is not None else ()
+    columns += [Column(f"{spec.response} yield", "%", "percent") for spec in specs]
     rows = []
     for case in range(result.design.cases):
         row: list[Any] = [case + 1]
         row += [_number(value) for value in result.design.tolerances[case]]
         row += [_number(estimate.aggregate(aggregates[estimate.response])[case]) for estimate in result.estimates]
+        row += [100.0 * spec.cases[case].yield_fraction for spec in specs]
         rows.append(tuple(row))
     several = result.poses.joints.shape[0] > 1
     how = " and ".join(f"'{aggregate}' ({response})" for response, aggregate in aggregates.items())
     if len(set(aggregates.values())) == 1:
         how = f"'{next(iter(aggregates.values()))}'"
     note = f"S/N aggregated over the {result.poses.joints.shape[0]} poses by {how}." if several else ""
+    for spec in specs:
+        note += (" " if note else "") + (
+            f"{spec.response.capitalize()} yield: Monte Carlo robots within {spec.limit:g} {spec.unit} at every "
+            "spec pose at once."
+        )
     return ResultTable("cases", "Tolerance cases and their S/N", tuple(columns), tuple(rows), note=note)
+
+
+def spec_table(result: StudyResult, response: str) -> ResultTable:
+    """One row per case: the yield against the response's ``[spec]`` limit, its interval, quantiles, capability."""
+    spec = result.spec.response(response) if result.spec is not None else None
+    if spec is None:
+        raise RobotolError(f"the study has no {response} spec")
+    level = f"{spec.confidence:.0%}"
+    columns = [
+        Column("case", kind="int"),
+        Column("yield", "%", "percent"),
+        Column(f"yield low ({level})", "%", "percent"),
+        Column(f"yield high ({level})", "%", "percent"),
+        Column("out of spec", "ppm"),
+        Column("first-order yield at the worst pose", "%", "percent"),
+    ]
+    columns += [Column(f"worst-pose q{key}", spec.unit) for key in spec.quantile_keys()]
+    columns += [Column("worst-pose max", spec.unit), Column("Cpu")]
+    rows = []
+    for case in spec.cases:
+        rows.append(
+            (
+                case.case,
+                100.0 * case.yield_fraction,
+                100.0 * case.yield_low,
+                100.0 * case.yield_high,
+                case.ppm_out,
+                100.0 * case.analytic_worst_pose_yield,
+                *case.worst_pose_quantiles,
+                case.worst_pose_maximum,
+                case.capability,
+            )
+        )
+    resolution = (
+        "exact (the whole population)"
+        if spec.quantile_method == "exact"
+        else f"from a histogram, upper bounds within {100 * spec.quantile_resolution:.2f} %"
+    )
+    note = (
+        f"{spec.cases[0].samples if spec.cases else 0} Monte Carlo robots per case, limit {spec.limit:g} {spec.unit} "
+        f"at {'every pose' if len(spec.poses) == len(result.poses.names) else 'the poses ' + ', '.join(spec.poses)}; "
+        f"yield = the fraction within it at all these poses at once, Clopper-Pearson {level} interval; the "
+        "first-order yield is the lowest per-pose Gaussian value (an upper bound on the all-pose yield); worst-pose "
+        f"quantiles of max over the spec poses of the error, {resolution}; {spec.capability_definition}."
+    )
+    title = f"{response.capitalize()} yield against {spec.limit:g} {spec.unit}"
+    return ResultTable(f"spec_{response}", title, tuple(columns), tuple(rows), note=note)
 
 
 def sn_per_pose_table(result: StudyResult) -> ResultTable:
@@ -370,5 +426,7 @@ def result_tables(result: StudyResult) -> tuple[ResultTable, ...]:
         tables.append(anova_table(analysis))
         tables.append(improvements_table(analysis))
         tables.append(tightening_table(analysis, len(result.factors)))
+    if result.spec is not None:
+        tables += [spec_table(result, spec.response) for spec in result.spec.responses]
     tables.append(evaluations_table(result))
     return tuple(tables)
