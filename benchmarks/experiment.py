@@ -8,6 +8,9 @@ Measures, for the 32 inner cases x 1 pose of Section 4.2 (position error):
 - the analytic run (one parameter Jacobian);
 - a straightforward Python loop calling ``forward_kinematics`` once per sample: timed on ``--loop-samples``
   evaluations and extrapolated linearly to 512 and 320,000 (stated in the output);
+- the Monte Carlo run with and without the population statistics of a spec (yield, quantiles, histograms),
+  side by side in one run (alternating repeats), on the Rhino study and on the Puma 560 workspace example;
+- the first-order yield at one pose against a 10^5-sample Monte Carlo at the same pose;
 - optionally (``--large-samples 10000000``) one case with that many samples, with the peak of traced memory.
 
 Wall times are the best of ``--repeats`` runs (``time.perf_counter``).
@@ -19,12 +22,17 @@ import argparse
 import platform
 import time
 import tracemalloc
+from pathlib import Path
 
 import numpy as np
 
 from robotol.design import ToleranceCases, full_factorial_design, paper_noise_plan, tolerance_factor
 from robotol.evaluate import analytic_estimate, joint_poses, montecarlo_estimate, taguchi_estimate
+from robotol.evaluate.analytic_yield import analytic_yield
 from robotol.kinematics import forward_kinematics, load_robot, position_error
+from robotol.study import load_study
+
+PUMA_EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "puma560_workspace.toml"
 
 
 def best_time(function, repeats: int) -> tuple[float, object]:
@@ -48,6 +56,51 @@ def loop_seconds_per_evaluation(robot, inner, poses, count: int) -> float:
         pose = forward_kinematics(robot, poses.joints[0], deviations)
         position_error(poses.position[0], pose.position)
     return (time.perf_counter() - start) / count
+
+
+def population_overhead(robot, inner, poses, repeats: int) -> None:
+    """Monte Carlo with the spec's population statistics against without, alternating runs (best of each)."""
+    puma = load_study(PUMA_EXAMPLE)
+    studies = (
+        ("rhino, 32 cases x 1 pose x 10,000", robot, inner, poses, 10_000, 0.05),
+        ("puma560, 16 cases x 12 poses x 2,000", puma.robot, puma.inner, puma.poses, 2_000, 0.0004),
+    )
+    for name, arm, cases, nominal, samples, limit in studies:
+        for label, bytes_ in (("exact quantiles", 64 * 2**20), ("histogram quantiles", 0)):
+            without = with_population = float("inf")
+            for _ in range(max(3, repeats)):
+                start = time.perf_counter()
+                montecarlo_estimate(arm, cases, nominal, samples=samples, seed=0)
+                without = min(without, time.perf_counter() - start)
+                start = time.perf_counter()
+                montecarlo_estimate(arm, cases, nominal, samples=samples, seed=0, limit=limit, population_bytes=bytes_)
+                with_population = min(with_population, time.perf_counter() - start)
+            print(
+                f"monte carlo {name}: {without:.3f} s without, {with_population:.3f} s with yield + quantiles "
+                f"({label}): {with_population / without:.3f} x"
+            )
+
+
+def analytic_yield_speed(robot, inner, poses, repeats: int) -> None:
+    """First-order yield at one pose against a 10^5-sample Monte Carlo yield at the same pose (one case)."""
+    case = ToleranceCases(inner.parameters, inner.tolerances[-1:])
+    limit = 0.05
+    sampled_seconds, sampled = best_time(
+        lambda: montecarlo_estimate(robot, case, poses, samples=100_000, seed=0, limit=limit), max(1, repeats // 2)
+    )
+    first_seconds, first = best_time(lambda: analytic_yield(robot, case, poses, limit), max(20, repeats))
+    # Many poses at once: the cost per pose when the Jacobians and quadratic forms are batched.
+    many = joint_poses(robot, np.tile(poses.joints, (1000, 1)))
+    batch_seconds, _ = best_time(lambda: analytic_yield(robot, case, many, limit), repeats)
+    population = sampled.population
+    print(
+        f"yield at one pose (rhino, loosest case, limit {limit} {robot.length_unit}): Monte Carlo 10^5 samples "
+        f"{sampled_seconds:.3f} s ({population.yield_all[0]:.5f} [{population.yield_all_low[0]:.5f}, "
+        f"{population.yield_all_high[0]:.5f}]), first order {first_seconds * 1e6:.0f} us "
+        f"({first.yield_pose[0, 0]:.5f}): {sampled_seconds / first_seconds:,.0f} x faster; "
+        f"batched over 1000 poses {batch_seconds / 1000 * 1e6:.1f} us per pose "
+        f"({sampled_seconds / (batch_seconds / 1000):,.0f} x)"
+    )
 
 
 def main() -> None:
@@ -87,6 +140,9 @@ def main() -> None:
         f"{rows[1][2] / rows[0][2]:.0f} x less wall time; max |TM - MC| = "
         f"{np.max(np.abs(taguchi.sn - sampled.sn)):.3f} dB"
     )
+
+    population_overhead(robot, inner, poses, args.repeats)
+    analytic_yield_speed(robot, inner, poses, args.repeats)
 
     if args.large_samples:
         cases = ToleranceCases(inner.parameters, inner.tolerances[-1:])

@@ -198,7 +198,7 @@ def montecarlo_estimate(
                 sums[1, start:stop] += np.sum(square, axis=-1)
                 sums[2, start:stop] += np.sum(square * square, axis=-1)
                 if population is not None:
-                    population.add(start, errors[:, offset : offset + count, :])
+                    population.add(start, block)
                 offset += count
         if progress is not None:
             progress(min(samples, chunk_blocks.stop * BLOCK_SAMPLES), samples)
@@ -239,5 +239,6 @@ def montecarlo_estimate(
             pose_mean=mean_error,
             pose_mean_square=mean_square,
             stored=population.stored,
+            stored_pose_major=True,
         ),
     )

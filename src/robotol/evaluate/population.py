@@ -79,18 +79,24 @@ class HistogramBins:
 
     def index(self, errors: np.ndarray) -> np.ndarray:
         """Bin index in [0, count + 1] of each error (same shape); 0 and count + 1 are under- and overflow."""
-        with np.errstate(divide="ignore"):
-            position = (np.log10(errors) - math.log10(self.limit * self.low)) * self.per_decade
-        # An error of exactly zero gives -inf, which the clip sends to the underflow bin.
-        return np.clip(np.floor(position), -1, self.count).astype(np.int64) + 1
+        with np.errstate(divide="ignore", invalid="ignore"):
+            position = np.log10(errors)
+        # One shifted, clipped copy: truncation is the floor once every value is >= 0; an error of exactly zero
+        # (log -inf) lands in the underflow bin.
+        position -= math.log10(self.limit * self.low)
+        position *= self.per_decade
+        position += 1.0
+        np.clip(position, 0.0, self.count + 1.0, out=position)
+        return position.astype(np.int64)
 
 
 def _bincount(indices: np.ndarray, length: int) -> np.ndarray:
     """Histogram of integer bin ``indices`` (..., N) along the last axis, (..., length), int64."""
     rows = int(np.prod(indices.shape[:-1], dtype=np.int64))
-    flat = indices.reshape(rows, -1) + (np.arange(rows, dtype=np.int64) * length)[:, np.newaxis]
+    flat = indices.reshape(rows, -1)
+    flat += (np.arange(rows, dtype=np.int64) * length)[:, np.newaxis]  # one histogram per row, side by side
     counts = np.bincount(flat.ravel(), minlength=rows * length)
-    return counts.reshape(*indices.shape[:-1], length).astype(np.int64)
+    return counts.reshape(*indices.shape[:-1], length).astype(np.int64, copy=False)
 
 
 @dataclass(frozen=True, eq=False)
@@ -182,21 +188,27 @@ def population_counts(
         raise RobotolError(f"errors must have shape (cases, samples, poses); got {errors.shape}")
     bins = HistogramBins(float(limit)) if bins is None else bins
     mask = _check_spec_poses(spec_poses, errors.shape[2])
-    ok = errors <= bins.limit
-    worst = worst_errors(errors, mask)
+    return _pose_major_counts(np.ascontiguousarray(np.moveaxis(errors, 1, -1)), bins, mask)
+
+
+def _pose_major_counts(per_pose: np.ndarray, bins: HistogramBins, mask: np.ndarray) -> PopulationCounts:
+    """:func:`population_counts` of errors laid out (cases, P, N), robots along the contiguous last axis."""
+    ok = per_pose <= bins.limit
+    every = bool(mask.all())
+    # The worst pose per robot: a reduction across the pose rows, elementwise along the robots.
+    worst = np.max(per_pose if every else per_pose[:, mask], axis=1)
     length = bins.count + 2
-    per_pose = np.ascontiguousarray(np.moveaxis(errors, 1, -1))  # (cases, P, N): one robot axis last
-    empty = errors.shape[1] == 0
+    empty = per_pose.shape[2] == 0
     return PopulationCounts(
         bins=bins,
         spec_poses=mask,
-        samples=int(errors.shape[1]),
-        within=np.sum(ok, axis=1, dtype=np.int64),
-        within_all=np.sum(np.all(ok[:, :, mask], axis=2), axis=1, dtype=np.int64),
+        samples=int(per_pose.shape[2]),
+        within=np.sum(ok, axis=2, dtype=np.int64),
+        within_all=np.sum(np.all(ok if every else ok[:, mask], axis=1), axis=1, dtype=np.int64),
         histogram=_bincount(bins.index(per_pose), length),
         worst_histogram=_bincount(bins.index(worst), length),
-        maximum=np.full(per_pose.shape[:2], -np.inf) if empty else np.max(per_pose, axis=-1),
-        minimum=np.full(per_pose.shape[:2], np.inf) if empty else np.min(per_pose, axis=-1),
+        maximum=np.full(per_pose.shape[:2], -np.inf) if empty else np.max(per_pose, axis=2),
+        minimum=np.full(per_pose.shape[:2], np.inf) if empty else np.min(per_pose, axis=2),
         worst_sum=np.sum(worst, axis=1),
         worst_square_sum=np.sum(worst * worst, axis=1),
     )
@@ -239,28 +251,30 @@ class PopulationAccumulator:
         self.worst_sum = np.zeros(cases)
         self.worst_square_sum = np.zeros(cases)
         keep = cases * samples * poses * 8 <= memory_bytes
-        self.stored = np.empty((cases, samples, poses)) if keep else None
+        # Pose-major, like the pieces: (cases, P, samples).
+        self.stored = np.empty((cases, poses, samples)) if keep else None
 
-    def add(self, start: int, errors: np.ndarray) -> None:
-        """Add the errors (group, n, P) of the next n robots of cases ``start`` .. ``start + group - 1``.
+    def add(self, start: int, per_pose: np.ndarray) -> None:
+        """Add the errors of the next n robots of cases ``start`` .. ``start + group - 1``.
 
+        ``per_pose`` is laid out (group, P, n), robots along the last axis (as the Monte Carlo loop sums them).
         Pieces of a case must arrive in robot order (the stored population and the float sums depend on it).
         """
-        piece = population_counts(errors, self.bins.limit, self.spec_poses, self.bins)
-        stop = start + errors.shape[0]
+        piece = _pose_major_counts(np.ascontiguousarray(per_pose), self.bins, self.spec_poses)
+        stop = start + per_pose.shape[0]
         self.within[start:stop] += piece.within
         self.within_all[start:stop] += piece.within_all
         self.histogram[start:stop] += piece.histogram
         self.worst_histogram[start:stop] += piece.worst_histogram
-        self.maximum[start:stop] = np.maximum(self.maximum[start:stop], piece.maximum)
-        self.minimum[start:stop] = np.minimum(self.minimum[start:stop], piece.minimum)
+        np.maximum(self.maximum[start:stop], piece.maximum, out=self.maximum[start:stop])
+        np.minimum(self.minimum[start:stop], piece.minimum, out=self.minimum[start:stop])
         self.worst_sum[start:stop] += piece.worst_sum
         self.worst_square_sum[start:stop] += piece.worst_square_sum
         if self.stored is not None:
-            for offset in range(errors.shape[0]):
+            for offset in range(per_pose.shape[0]):
                 first = self.filled[start + offset]
-                self.stored[start + offset, first : first + errors.shape[1]] = errors[offset]
-        self.filled[start:stop] += errors.shape[1]
+                self.stored[start + offset, :, first : first + per_pose.shape[2]] = per_pose[offset]
+        self.filled[start:stop] += per_pose.shape[2]
 
     def total(self) -> PopulationCounts:
         """The counts of every case (all cases must be complete)."""
@@ -386,6 +400,7 @@ def population_statistics(
     pose_mean: np.ndarray,
     pose_mean_square: np.ndarray,
     stored: np.ndarray | None = None,
+    stored_pose_major: bool = False,
 ) -> PopulationStatistics:
     """Yields, intervals, quantiles and capability from the counts of a whole population.
 
@@ -399,6 +414,8 @@ def population_statistics(
         Sample mean of y and of y^2 per pose (for the per-pose capability).
     stored : ndarray (cases, N, P), optional
         The whole population, for exact quantiles; without it they come from the histograms.
+    stored_pose_major : bool
+        ``stored`` is laid out (cases, P, N) instead (as :class:`PopulationAccumulator` keeps it).
     """
     samples = counts.samples
     bins = counts.bins
@@ -408,9 +425,11 @@ def population_statistics(
     all_low, all_high = clopper_pearson(counts.within_all, samples, confidence)
     worst_maximum = np.max(counts.maximum[:, counts.spec_poses], axis=1)
     if stored is not None:
-        quantiles = _exact_quantiles(np.moveaxis(stored, 1, -1))
-        worst_quantiles = _exact_quantiles(worst_errors(stored, counts.spec_poses))
-        pooled_quantiles = _exact_quantiles(stored[:, :, counts.spec_poses].reshape(stored.shape[0], -1))
+        per_pose = stored if stored_pose_major else np.moveaxis(stored, 1, -1)  # (cases, P, N)
+        spec = per_pose[:, counts.spec_poses]
+        quantiles = _exact_quantiles(per_pose)
+        worst_quantiles = _exact_quantiles(np.max(spec, axis=1))
+        pooled_quantiles = _exact_quantiles(spec.reshape(spec.shape[0], -1))
         method, resolution = "exact", 0.0
     else:
         quantiles = _histogram_quantiles(counts.histogram, bins, counts.maximum, samples)
