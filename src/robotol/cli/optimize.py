@@ -39,7 +39,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def _run(arguments: argparse.Namespace) -> int:
     result = optimize_study(arguments.study)
-    if not result.allocation.feasible:
+    if not result.feasible:
         raise InfeasibleTargetError(infeasible_message(result))
     data = optimization_document(result)
     if arguments.format == "json":

@@ -170,6 +170,14 @@ def _grid_size(costs: Sequence[FactorCost]) -> int:
     return math.prod(int(cost.grades.size) for cost in costs)
 
 
+def search_range(method: str, costs: Sequence[FactorCost], max_combinations: int) -> tuple[str, np.ndarray, np.ndarray]:
+    """The search ``allocate`` makes: its method, and the tightest and loosest allowed tolerances (F,), API units."""
+    chosen = _choose_method(method, costs, max_combinations)
+    if chosen == "exhaustive":
+        return chosen, np.array([cost.grades[0] for cost in costs]), np.array([cost.grades[-1] for cost in costs])
+    return chosen, np.array([cost.bounds[0] for cost in costs]), np.array([cost.bounds[1] for cost in costs])
+
+
 def _choose_method(method: str, costs: Sequence[FactorCost], max_combinations: int) -> str:
     if method not in METHODS:
         raise UnknownNameError(f"unknown optimisation method {method!r}; valid: {', '.join(METHODS)}")

@@ -33,6 +33,14 @@ from robotol.optimize.allocation import DEFAULT_MAX_COMBINATIONS, Allocation, al
 from robotol.optimize.costs import FactorCost
 from robotol.optimize.model import MeanSquareModel, Target
 from robotol.optimize.propagation import mean_square_model
+from robotol.optimize.yield_target import (
+    YieldAllocation,
+    YieldConfirmation,
+    YieldTarget,
+    allocate_for_yield,
+    confirm_yield,
+    first_order_yields,
+)
 
 
 @dataclass(frozen=True)
@@ -125,6 +133,11 @@ class OptimizationResult:
     ranking : RankAgreement or None
         Sobol total index against the ANOVA of the Taguchi S/N (needs an inner design).
     settings : OptimizationSettings
+    yield_allocation : YieldAllocation or None
+        With a yield target: the search and the first-order yield of the answer (``allocation`` is the
+        mean-square allocation it chose).
+    yield_confirmation : YieldConfirmation or None
+        With a yield target: the Monte Carlo yield at the answer, with its interval.
     """
 
     factors: tuple[ToleranceFactor, ...]
@@ -136,6 +149,15 @@ class OptimizationResult:
     sobol: SobolIndices | None
     ranking: RankAgreement | None
     settings: OptimizationSettings
+    yield_allocation: YieldAllocation | None = None
+    yield_confirmation: YieldConfirmation | None = None
+
+    @property
+    def feasible(self) -> bool:
+        """Whether the answer meets the target (the yield target, when there is one)."""
+        if self.yield_allocation is not None:
+            return self.yield_allocation.feasible
+        return self.allocation.feasible
 
     @property
     def user_tolerances(self) -> dict[str, float]:
@@ -225,6 +247,7 @@ def optimize_tolerances(
     inner: InnerDesign | None = None,
     noise: NoisePlan | None = None,
     progress: Callable[[int, int], None] | None = None,
+    yield_target: YieldTarget | None = None,
 ) -> OptimizationResult:
     """Allocate the cheapest tolerances meeting ``target``; confirm by Monte Carlo; cross-check by Sobol.
 
@@ -243,6 +266,9 @@ def optimize_tolerances(
         methods and compares the rankings.
     progress : callable, optional
         ``progress(done, total)`` of the Monte Carlo confirmation.
+    yield_target : YieldTarget, optional
+        Allocate for a first-order yield instead (``target`` is then unused): see
+        :mod:`robotol.optimize.yield_target`; the Monte Carlo confirmation also counts the yield.
     """
     settings = settings or OptimizationSettings()
     factors = tuple(factors)
@@ -258,21 +284,50 @@ def optimize_tolerances(
         distribution=settings.distribution,
         k=settings.k,
     )
-    allocation = allocate(
-        model,
-        costs,
-        target,
-        method=settings.method,
-        max_combinations=settings.max_combinations,
-        starts=settings.starts,
-        pareto_points=settings.pareto_points,
-        seed=settings.seed,
-    )
+    search = {
+        "method": settings.method,
+        "max_combinations": settings.max_combinations,
+        "starts": settings.starts,
+        "pareto_points": settings.pareto_points,
+        "seed": settings.seed,
+    }
+    yield_allocation = yield_confirmation = None
+    if yield_target is None:
+        allocation = allocate(model, costs, target, **search)
+    else:
+        propagation = {
+            "response": settings.response,
+            "orientation_metric": settings.orientation_metric,
+            "distribution": settings.distribution,
+            "k": settings.k,
+        }
+        yield_allocation = allocate_for_yield(
+            model,
+            costs,
+            yield_target,
+            lambda tolerances: first_order_yields(
+                robot, poses, parameters, tolerances, yield_target.limit, **propagation
+            ),
+            **search,
+        )
+        allocation = yield_allocation.allocation
+        target = allocation.target
     confirmation = None
     if settings.confirmation_samples > 0:
         confirmation = confirm_by_montecarlo(
             robot, poses, parameters, allocation.tolerances, target, settings, progress=progress
         )
+        if yield_target is not None:
+            yield_confirmation = confirm_yield(
+                robot,
+                poses,
+                parameters,
+                allocation.tolerances,
+                yield_target,
+                samples=settings.confirmation_samples,
+                seed=settings.confirmation_seed,
+                **propagation,
+            )
     sobol = ranking = None
     if settings.sobol_samples > 0:
         sobol = sobol_indices(
@@ -302,4 +357,6 @@ def optimize_tolerances(
         sobol=sobol,
         ranking=ranking,
         settings=settings,
+        yield_allocation=yield_allocation,
+        yield_confirmation=yield_confirmation,
     )

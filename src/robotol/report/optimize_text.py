@@ -20,7 +20,18 @@ def _by_factor(result: OptimizationResult, values) -> dict[str, float]:
     return {factor.parameter: float(value) for factor, value in zip(result.factors, values, strict=True)}
 
 
+def _yield_target_text(result: OptimizationResult) -> str:
+    target = result.yield_allocation.target
+    where = "at the worst spec pose" if target.reading == "worst-pose" else "at every spec pose at once"
+    return (
+        f"min_yield = {target.min_yield:g} ({result.allocation.response} error within {target.shown_limit:g} "
+        f"{target.shown_unit} {where}, first order)"
+    )
+
+
 def _target_text(result: OptimizationResult) -> str:
+    if result.yield_allocation is not None:
+        return _yield_target_text(result)
     target = result.allocation.target
     where = "at every pose" if target.aggregate == "worst" else "on average over the poses"
     if target.kind == "min_sn_db":
@@ -31,6 +42,11 @@ def _target_text(result: OptimizationResult) -> str:
 def infeasible_message(result: OptimizationResult) -> str:
     """The one-line message for a target no allowed tolerance set meets (best achievable: every tolerance tightest)."""
     allocation = result.allocation
+    if result.yield_allocation is not None:
+        return (
+            f"target {_target_text(result)} cannot be met: the best achievable first-order yield is "
+            f"{result.yield_allocation.best_yield:.6g} with every tolerance at its tightest"
+        )
     best_rms = 10.0 ** (-allocation.best_sn_db / 20.0)
     return (
         f"target {_target_text(result)} cannot be met: the best achievable is {allocation.best_sn_db:.4g} dB "
@@ -96,6 +112,8 @@ def optimization_document(result: OptimizationResult) -> dict[str, Any]:
         "widening_limits": result.in_user_units(allocation.widening_limits),
         "contribution": _by_factor(result, allocation.contribution),
     }
+    if result.yield_allocation is not None:
+        data["yield"] = _yield_document(result)
     if result.sobol is not None:
         data["sobol"] = {
             "first_order": _by_factor(result, result.sobol.first_order_mean),
@@ -117,6 +135,68 @@ def optimization_document(result: OptimizationResult) -> dict[str, Any]:
             "agree_on_most_significant": ranking.agree_on_most_significant,
         }
     return data
+
+
+def _yield_document(result: OptimizationResult) -> dict[str, Any]:
+    found = result.yield_allocation
+    target = found.target
+    confirmation = result.yield_confirmation
+    spec_names = [name for name, used in zip(result.pose_names, target.spec_poses, strict=True) if used]
+    return {
+        "min_yield": target.min_yield,
+        "at": target.reading,
+        "limit": target.shown_limit,
+        "unit": target.shown_unit,
+        "poses": spec_names,
+        "first_order_yield": found.first_order_yield,
+        "first_order_pose_yield": {name: float(found.pose_yield[result.pose_names.index(name)]) for name in spec_names},
+        "best_first_order_yield": found.best_yield,
+        "rms_ceiling": found.rms_ceiling,
+        "allocations_solved": found.allocations,
+        "montecarlo": None
+        if confirmation is None
+        else {
+            "yield": confirmation.yield_fraction,
+            "yield_low": confirmation.yield_low,
+            "yield_high": confirmation.yield_high,
+            "every_pose_yield": confirmation.every_pose_yield,
+            "pose_yield": {name: float(confirmation.pose_yield[result.pose_names.index(name)]) for name in spec_names},
+            "samples": confirmation.samples,
+            "confidence": confirmation.confidence,
+            "status": confirmation.status,
+        },
+    }
+
+
+def _yield_lines(result: OptimizationResult) -> list[str]:
+    found = result.yield_allocation
+    target = found.target
+    lines = [
+        f"yield (first order): {found.first_order_yield:.6g} "
+        f"({'worst spec pose' if target.reading == 'worst-pose' else 'every spec pose at once, Bonferroni bound'}); "
+        f"the cheapest set on the mean-square optimal path ({found.allocations} allocations searched)",
+    ]
+    confirmation = result.yield_confirmation
+    if confirmation is not None:
+        level = f"{100 * confirmation.confidence:g} %"
+        judged = "worst spec pose" if target.reading == "worst-pose" else "every spec pose at once"
+        head = (
+            f"yield (Monte Carlo, {confirmation.samples} robots, {judged}): {confirmation.yield_fraction:.6g}, "
+            f"{level} interval [{confirmation.yield_low:.6g}, {confirmation.yield_high:.6g}]"
+        )
+        if confirmation.status == "confirmed":
+            lines.append(head + f": confirms min_yield {target.min_yield:g}")
+        elif confirmation.status == "consistent":
+            lines.append(
+                head + f": contains min_yield {target.min_yield:g}, so neither confirmed nor refuted at this sample "
+                "count (more [optimize.montecarlo] samples narrow it)"
+            )
+        else:
+            lines.append(
+                head + f": MISSES min_yield {target.min_yield:g} (the whole interval lies below it): the first-order "
+                "yield is optimistic here; tighten the target or use the Monte Carlo yield"
+            )
+    return lines
 
 
 _POSE_AGGREGATE = {"worst": "worst over poses", "mean": "mean over poses"}
@@ -146,6 +226,8 @@ def optimization_text(result: OptimizationResult, data: dict[str, Any]) -> str:
         f"S/N (first order): {format_number(allocation.sn_db)} dB, RMS error {format_number(allocation.rms_error)} "
         f"{allocation.unit}; binding pose {data['binding_pose']}",
     ]
+    if result.yield_allocation is not None:
+        lines += _yield_lines(result)
     if result.confirmation is not None:
         confirmation = result.confirmation
         lines.append(
@@ -153,7 +235,7 @@ def optimization_text(result: OptimizationResult, data: dict[str, Any]) -> str:
             f"RMS error {format_number(confirmation.rms_error)} {allocation.unit}"
             + (
                 ""
-                if confirmation.meets_target
+                if confirmation.meets_target or result.yield_allocation is not None
                 else "  (does not meet the target: the first-order optimum lies on the target, so the Monte Carlo "
                 "sampling error and the error's nonlinearity can put it on either side)"
             )

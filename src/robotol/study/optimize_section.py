@@ -165,7 +165,12 @@ CostEntry = Annotated[ReciprocalCostEntry | ExponentialCostEntry | TableCostEntr
 
 
 class TargetSection(BaseModel):
-    """The accuracy goal: exactly one of ``min_sn_db`` or ``max_rms_error`` (with its ``unit``)."""
+    """The accuracy goal: exactly one of ``min_sn_db``, ``max_rms_error`` (with its ``unit``) or ``min_yield``.
+
+    ``min_yield`` (in (0, 1)) is against the study's ``[spec]`` limit on the optimised response, first order per
+    pose (:mod:`robotol.optimize.yield_target`); ``at`` says how: ``"worst-pose"`` (every spec pose on its own,
+    the default) or ``"every-pose"`` (all spec poses at once, a Bonferroni lower bound).
+    """
 
     model_config = _STRICT
 
@@ -176,11 +181,22 @@ class TargetSection(BaseModel):
     unit: str | None = Field(
         default=None, description="unit of max_rms_error: the robot's length unit (position) or 'deg' (orientation)"
     )
+    min_yield: Annotated[float, Field(gt=0.0, lt=1.0, allow_inf_nan=False)] | None = Field(
+        default=None, description="smallest acceptable fraction of robots within the [spec] limit"
+    )
+    at: Literal["worst-pose", "every-pose"] | None = Field(
+        default=None, description="min_yield at each spec pose on its own, or at all of them at once"
+    )
 
     @model_validator(mode="after")
     def _exactly_one(self):
-        if (self.min_sn_db is None) == (self.max_rms_error is None):
-            raise ValueError("give exactly one of min_sn_db (dB) or max_rms_error (with unit)")
+        given = [value is not None for value in (self.min_sn_db, self.max_rms_error, self.min_yield)]
+        if sum(given) != 1:
+            raise ValueError("give exactly one of min_sn_db (dB), max_rms_error (with unit) or min_yield")
+        if self.at is not None and self.min_yield is None:
+            raise ValueError("at applies to min_yield only")
+        if self.min_yield is not None and self.unit is not None:
+            raise ValueError("unit applies to max_rms_error only; min_yield is against the [spec] limit")
         if self.max_rms_error is not None and not self.unit:
             raise ValueError("max_rms_error needs its unit (the robot's length unit, or 'deg' for orientation)")
         if self.min_sn_db is not None and self.unit is not None:
@@ -189,7 +205,9 @@ class TargetSection(BaseModel):
 
     @property
     def max_mean_square(self) -> float:
-        """The target as the largest acceptable mean square error (response unit squared)."""
+        """The target as the largest acceptable mean square error (response unit squared); NaN for min_yield."""
+        if self.min_yield is not None:
+            return math.nan
         if self.max_rms_error is not None:
             return self.max_rms_error**2
         return 10.0 ** (-self.min_sn_db / 10.0)
@@ -380,8 +398,13 @@ def optimize_study(study, *, progress=None) -> OptimizationResult:
     robot, factors = resolved.robot, resolved.factors
     costs = section.factor_costs(factors, origin=loaded.origin)
     response_unit = robot.length_unit if section.response == "position" else "deg"
-    target = _target(section, response_unit, loaded)
     distribution, k = _deviation_distribution(loaded.config)
+    yield_target = None
+    if section.target.min_yield is not None:
+        yield_target = _yield_target(section, resolved, loaded)
+        target = Target("max_rms_error", 1.0, "worst")  # replaced by the yield search's RMS ceilings
+    else:
+        target = _target(section, response_unit, loaded)
     settings = OptimizationSettings(
         method=section.method,
         max_combinations=section.max_combinations,
@@ -407,4 +430,31 @@ def optimize_study(study, *, progress=None) -> OptimizationResult:
         inner=resolved.inner,
         noise=resolved.noise,
         progress=progress,
+        yield_target=yield_target,
+    )
+
+
+def _yield_target(section: OptimizeSection, resolved, study):
+    """The ``min_yield`` target against the study's ``[spec]`` limit on the optimised response."""
+    from robotol.optimize.yield_target import YieldTarget
+
+    limit = resolved.spec_limit(section.response)
+    if limit is None:
+        raise study.error(
+            ("optimize", "target", "min_yield"),
+            f"a yield target needs a [spec] limit on the {section.response} error, e.g. "
+            '[spec] position = { max = 0.1, unit = "mm" }',
+        )
+    if section.aggregate != "worst":
+        raise study.error(
+            ("optimize", "aggregate"),
+            'a yield target is per pose: use aggregate = "worst" (and target.at for every pose at once)',
+        )
+    return YieldTarget(
+        min_yield=section.target.min_yield,
+        limit=limit.limit,
+        spec_poses=limit.spec_poses,
+        reading=section.target.at or "worst-pose",
+        shown_limit=limit.maximum,
+        shown_unit=limit.unit,
     )
