@@ -2,6 +2,7 @@
 evidence follows from the numbers given to them (not from prose constants)."""
 
 import dataclasses
+import math
 
 import numpy as np
 import pytest
@@ -142,3 +143,29 @@ def test_table4_improvement_reproduces_from_the_as_published_values(comparison):
     assert orientation.reproduces is False
     assert orientation.as_published_percent == pytest.approx(28.57, abs=0.01)
     assert all(item.as_published_percent is None for item in comparison.improvements if item.printed.table != "4")
+
+
+def test_three_sigma_wording_as_a_yield(comparison):
+    # At the stretched pose of the tightest case the error is (dL1 + dL2, 18 dtheta1 + 8 dtheta2) cm: two
+    # independent normals; the fraction within E = sqrt(sx^2 + sy^2) by one-dimensional integration.
+    from scipy import integrate, stats
+
+    (anomaly,) = [item for item in comparison.anomalies if item.number == 7]
+    error = anomaly.quantity("tolerance_error").computed
+    sx = math.sqrt(2) * 0.015
+    sy = math.hypot(18 * math.radians(0.15), 8 * math.radians(0.15))
+    assert error == pytest.approx(math.hypot(sx, sy), rel=1e-3)  # first order: J at theta = 0
+
+    def within(scale):
+        def density(y):
+            return stats.norm.pdf(y, scale=sy * scale) * (
+                2 * stats.norm.cdf(math.sqrt(max(error**2 - y**2, 0.0)), scale=sx * scale) - 1
+            )
+
+        return integrate.quad(density, -error, error, epsabs=1e-12)[0]
+
+    assert anomaly.quantity("yield_first_order").computed == pytest.approx(within(1.0), abs=1e-6)
+    assert anomaly.quantity("yield_three_sigma").computed == pytest.approx(within(1 / 3), abs=1e-6)
+    low, high = anomaly.quantity("yield_sigma_tol_low").computed, anomaly.quantity("yield_sigma_tol_high").computed
+    assert low <= within(1.0) <= high
+    assert "of the paper's 10,000 robots" in anomaly.summary and "were the tolerances 3 sigma" in anomaly.summary

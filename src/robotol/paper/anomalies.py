@@ -12,6 +12,7 @@ Public names: ``table1_case13``, ``table2_link_symmetry``, ``table3_irregulariti
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -538,8 +539,44 @@ def table6_unreproducible(table4: CaseTableComparison, table6: AnovaTableCompari
     )
 
 
+@dataclass(frozen=True)
+class ThreeSigmaYield:
+    """The paper's robots against the error its "3 sigma" tolerances imply, at the tightest case of Table 1.
+
+    Attributes
+    ----------
+    case : int
+        1-based case of Table 1 with every tolerance at its tightest.
+    error : float
+        The tolerance-derived error sqrt(sum_i (t_i |J_i|)^2): the error's "3 sigma" if each tolerance were
+        3 sigma of its deviation (length unit).
+    unit : str
+    samples : int
+        The paper's Monte Carlo draws (sigma = tolerance).
+    yield_fraction, yield_low, yield_high : float
+        Fraction of those robots within ``error``, with its 95 % Clopper-Pearson interval.
+    first_order_yield : float
+        The same, first order.
+    three_sigma_yield : float
+        First order, had the deviations had sigma = tolerance / 3 as the text says.
+    """
+
+    case: int
+    error: float
+    unit: str
+    samples: int
+    yield_fraction: float
+    yield_low: float
+    yield_high: float
+    first_order_yield: float
+    three_sigma_yield: float
+
+
 def three_sigma_wording(
-    table1: CaseTableComparison, montecarlo_sigma_third_sn: np.ndarray, montecarlo_uniform_sn: np.ndarray
+    table1: CaseTableComparison,
+    montecarlo_sigma_third_sn: np.ndarray,
+    montecarlo_uniform_sn: np.ndarray,
+    tightest: ThreeSigmaYield | None = None,
 ) -> Anomaly:
     """Item 7: the "3 sigma" wording against the sigma = tolerance the Monte Carlo numbers need.
 
@@ -549,6 +586,9 @@ def three_sigma_wording(
         Table 1 with robotol's Monte Carlo at sigma = tolerance.
     montecarlo_sigma_third_sn, montecarlo_uniform_sn : numpy.ndarray (cases,)
         robotol's Monte Carlo S/N of Table 1's cases with normal sigma = tolerance / 3 and uniform on +-tolerance.
+    tightest : ThreeSigmaYield, optional
+        The wording as a yield: the summary and the evidence then state what fraction of the paper's robots is
+        within the tolerance-derived error.
     """
     printed = table1.printed.montecarlo_sn
     offsets = {
@@ -558,6 +598,24 @@ def three_sigma_wording(
     }
     third = float(np.mean(offsets["sigma_third"]))
     uniform = float(np.mean(offsets["uniform"]))
+    as_yield = ""
+    extra: tuple[Quantity, ...] = ()
+    if tightest is not None:
+        as_yield = (
+            f" At the tightest case {tightest.case}, {100 * tightest.yield_fraction:.1f} % of the paper's "
+            f"{tightest.samples:,} robots (95 % interval [{100 * tightest.yield_low:.1f}, "
+            f"{100 * tightest.yield_high:.1f}] %; first order {100 * tightest.first_order_yield:.1f} %) are within "
+            f"the tolerance-derived error sqrt(sum (t_i |J_i|)^2) = {tightest.error:.4g} {tightest.unit}; were the "
+            f"tolerances 3 sigma, {100 * tightest.three_sigma_yield:.2f} % would be."
+        )
+        extra = (
+            Quantity("tolerance_error", "sqrt(sum (t_i |J_i|)^2), tightest case", tightest.error, None, tightest.unit),
+            Quantity("yield_sigma_tol", "robots within it, Monte Carlo sigma = tol", tightest.yield_fraction, None, ""),
+            Quantity("yield_sigma_tol_low", "95 % interval, low", tightest.yield_low, None, ""),
+            Quantity("yield_sigma_tol_high", "95 % interval, high", tightest.yield_high, None, ""),
+            Quantity("yield_first_order", "robots within it, first order", tightest.first_order_yield, None, ""),
+            Quantity("yield_three_sigma", "first order, sigma = tol/3", tightest.three_sigma_yield, None, ""),
+        )
     return Anomaly(
         number=7,
         table="text",
@@ -565,7 +623,7 @@ def three_sigma_wording(
         summary=(
             f"The text calls the tolerance 3 sigma, but a Monte Carlo with sigma = tol/3 lands {third:.2f} dB from "
             f"Table 1 (uniform on +-tol: {uniform:.2f} dB); only sigma = tol matches (mean offset "
-            f"{np.mean(offsets['sigma_tol']):+.3f} dB)."
+            f"{np.mean(offsets['sigma_tol']):+.3f} dB).{as_yield}"
         ),
         explanation=(
             "Section 4.1 gives the tolerances as '3 times sigma' (0.03 cm for sigma 0.01 cm), and Section 3.1 says "
@@ -593,6 +651,7 @@ def three_sigma_wording(
                 None,
                 "dB",
             ),
+            *extra,
         ),
         series=(
             Series("montecarlo_sigma_tol", "robotol MC, normal sigma = tol", table1.montecarlo_sn, "dB"),

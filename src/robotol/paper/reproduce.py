@@ -11,13 +11,17 @@ Public names: ``STUDY_FILES``, ``DEFAULT_SEED``, ``REPRODUCES_WITHIN``, ``study_
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import numpy as np
 
 from robotol._version import __version__
 from robotol.analysis import anova, percent_improvement
+from robotol.design import ToleranceCases
 from robotol.errors import StudyFileError, UnknownNameError
+from robotol.evaluate import montecarlo_estimate
+from robotol.evaluate.analytic_yield import error_covariances, quadratic_form_yield
 from robotol.evaluate.paper_table4 import table4_as_published
 from robotol.paper import anomalies
 from robotol.paper.comparison import (
@@ -182,6 +186,34 @@ def _montecarlo_variant(config: StudyConfig, **changes) -> np.ndarray:
     return result.estimate("position", "montecarlo").sn[:, 0]
 
 
+def _three_sigma_yield(config: StudyConfig) -> anomalies.ThreeSigmaYield:
+    """The paper's Monte Carlo robots (sigma = tolerance) at the tightest case against the tolerance-derived error.
+
+    The tolerance-derived error is sqrt(trace(J Sigma J^T)) with sigma = tolerance, i.e. sqrt(sum (t_i |J_i|)^2):
+    what the text's "3 sigma" makes the error's 3 sigma. The same draws as the paper's column (seed, samples).
+    """
+    resolved = load_study(config)
+    tightest = int(np.argmin(np.sum(resolved.inner.levels, axis=1)))
+    cases = ToleranceCases(resolved.inner.parameters, np.asarray(resolved.inner.tolerances)[tightest : tightest + 1])
+    section = config.estimators.montecarlo
+    covariance = error_covariances(resolved.robot, cases, resolved.poses, distribution="normal", k=1.0)[0, 0]
+    error = math.sqrt(float(np.trace(covariance)))
+    sampled = montecarlo_estimate(
+        resolved.robot, cases, resolved.poses, samples=section.samples, seed=section.seed, limit=error
+    ).population
+    return anomalies.ThreeSigmaYield(
+        case=tightest + 1,
+        error=error,
+        unit=resolved.robot.length_unit,
+        samples=section.samples,
+        yield_fraction=float(sampled.yield_all[0]),
+        yield_low=float(sampled.yield_all_low[0]),
+        yield_high=float(sampled.yield_all_high[0]),
+        first_order_yield=float(quadratic_form_yield(covariance, error)),
+        three_sigma_yield=float(quadratic_form_yield(covariance / 9.0, error)),
+    )
+
+
 def reproduce_paper(seed: int | None = DEFAULT_SEED) -> PaperComparison:
     """Run both paper studies and compare every table, percentage, count and anomaly with the paper.
 
@@ -238,7 +270,7 @@ def reproduce_paper(seed: int | None = DEFAULT_SEED) -> PaperComparison:
         anomalies.table4_running_sum(case_tables["4"], by_case[("4", 18)]),
         anomalies.table5_f_value(anova_tables["5"]),
         anomalies.table6_unreproducible(case_tables["4"], anova_tables["6"]),
-        anomalies.three_sigma_wording(case_tables["1"], sigma_third, uniform),
+        anomalies.three_sigma_wording(case_tables["1"], sigma_third, uniform, _three_sigma_yield(config)),
     )
     used_seed = seed if seed is not None else int(two_link.seed if two_link.seed is not None else 0)
     return PaperComparison(
