@@ -9,11 +9,12 @@ unit sphere: with e = sqrt(S) z and z = r omega (r^2 chi-square(3), omega unifor
     P(y > limit) = E_omega[ Q3(limit^2 / g(omega)) ],   g(omega) = sum_i lambda_i omega_i^2,
 
 Q3 the chi-square(3) survival function, ``erfc(sqrt(x/2)) + sqrt(2x/pi) exp(-x/2)``. This is the same quantity
-Imhof's method computes from the characteristic function; the sphere form has a smooth, bounded integrand, so a
-fixed tensor Gauss-Legendre rule evaluates it for many poses at once. The rule uses 4 x 4 panels of 12 nodes whose
-breakpoints follow limit / sqrt(lambda), where the integrand turns from 0 to 1; against adaptive quadrature of
-the same integral it agrees to better than 1e-9 over random spectra (tests), and the out-of-spec probability is
-computed directly (not as 1 - yield), so it keeps its relative accuracy at ppm levels.
+Imhof's method computes from the characteristic function. For a fixed azimuth the inner integral over the polar
+angle is that of the spectrum (a, b, b), which has a closed form (erfc, exp and Dawson's function D), so one smooth
+integral over the azimuth is left, evaluated by a fixed Gauss-Legendre rule (4 panels of 12 nodes whose
+breakpoints follow limit / sqrt(lambda_2)) for many poses at once. Against adaptive 2-D quadrature of the sphere
+integral it agrees to about 1e-12 over random spectra (tests); the out-of-spec probability is computed directly
+(not as 1 - yield), so it keeps its relative accuracy at ppm levels.
 
 Deviations that are not Gaussian (uniform, truncated normal) enter with their covariance only: their first-order
 error is then approximately Gaussian (a sum of several deviations), which the docs compare with Monte Carlo.
@@ -49,11 +50,6 @@ from robotol.evaluate.responses import check_response, response_unit
 _NODES, _WEIGHTS = np.polynomial.legendre.leggauss(12)
 
 
-def _chi2_3_survival(x: np.ndarray) -> np.ndarray:
-    """P(chi-square(3) > x), accurate in the upper tail."""
-    return special.erfc(np.sqrt(0.5 * x)) + np.sqrt(2.0 * x / math.pi) * np.exp(-0.5 * x)
-
-
 def _panel_rule(breaks: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Gauss-Legendre nodes and weights (..., panels x 12) on consecutive intervals ``breaks`` (..., panels + 1)."""
     low, high = breaks[..., :-1, np.newaxis], breaks[..., 1:, np.newaxis]
@@ -61,6 +57,13 @@ def _panel_rule(breaks: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     weights = (high - low) * _WEIGHTS / 2.0
     shape = (*breaks.shape[:-1], -1)
     return nodes.reshape(shape), weights.reshape(shape)
+
+
+def _dawson_ratio(z: np.ndarray) -> np.ndarray:
+    """D(z) / z, D the Dawson function: 1 at z = 0, 0 at z = inf."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio = special.dawsn(z) / z
+    return np.where(z < 1e-6, 1.0 - 2.0 * z * z / 3.0, np.where(np.isinf(z), 0.0, ratio))
 
 
 def quadratic_form_out_of_spec(covariance: np.ndarray, limit: float | np.ndarray) -> np.ndarray:
@@ -85,44 +88,33 @@ def quadratic_form_out_of_spec(covariance: np.ndarray, limit: float | np.ndarray
         raise RobotolError("the limit of an analytic yield must be finite and > 0")
     eigenvalues = np.clip(np.linalg.eigvalsh(covariance), 0.0, None)[..., ::-1]  # descending
     largest, middle, smallest = eigenvalues[..., 0], eigenvalues[..., 1], eigenvalues[..., 2]
-    square = limit * limit
-    with np.errstate(divide="ignore"):
-        polar_scale = np.where(largest > 0, limit / np.sqrt(largest), np.inf)
+    positive = largest > 0.0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        s = np.where(positive, limit / np.sqrt(2.0 * np.where(positive, largest, 1.0)), np.inf)
         azimuth_scale = np.where(middle > 0, limit / np.sqrt(middle), np.inf)
-    # omega = (t, sqrt(1 - t^2) cos phi, sqrt(1 - t^2) sin phi): t uniform on [0, 1], phi on [0, pi/2] by
-    # symmetry. g is smallest near t = 0 and phi = pi/2, where the integrand turns over at ~ the scales above.
-    fractions = np.array([0.25, 1.0, 4.0])
-    polar_breaks = np.concatenate(
-        [
-            np.zeros((*largest.shape, 1)),
-            np.minimum(polar_scale[..., np.newaxis] * fractions, 1.0),
-            np.ones((*largest.shape, 1)),
-        ],
-        axis=-1,
-    )
+    # At a fixed azimuth phi the spectrum (a, b, b), b = middle cos^2 phi + smallest sin^2 phi, has the closed form
+    # P(y > limit) = erfc(s) + 2/sqrt(pi) s exp(-s^2) D(z)/z with s^2 = limit^2 / (2a), z^2 = s^2 (a/b - 1); only
+    # D(z)/z depends on phi. The panels follow where b turns it over (near pi/2 when limit << sqrt(middle)).
     half_pi = math.pi / 2.0
-    azimuth_breaks = np.concatenate(
+    fractions = np.array([4.0, 1.0, 0.25])
+    breaks = np.concatenate(
         [
             np.zeros((*middle.shape, 1)),
-            half_pi - np.minimum(azimuth_scale[..., np.newaxis] * fractions[::-1], half_pi),
+            half_pi - np.minimum(azimuth_scale[..., np.newaxis] * fractions, half_pi),
             np.full((*middle.shape, 1), half_pi),
         ],
         axis=-1,
     )
-    t, t_weights = _panel_rule(polar_breaks)
-    phi, phi_weights = _panel_rule(azimuth_breaks)
-    t = t[..., :, np.newaxis]
-    phi = phi[..., np.newaxis, :]
-    spread = largest[..., np.newaxis, np.newaxis] * t * t + (1.0 - t * t) * (
-        middle[..., np.newaxis, np.newaxis] * np.cos(phi) ** 2
-        + smallest[..., np.newaxis, np.newaxis] * np.sin(phi) ** 2
-    )
-    positive = spread > 0.0
-    with np.errstate(divide="ignore", over="ignore"):
-        ratio = square[..., np.newaxis, np.newaxis] / np.where(positive, spread, 1.0)
-    integrand = np.where(positive, _chi2_3_survival(ratio), 0.0)
-    weights = t_weights[..., :, np.newaxis] * phi_weights[..., np.newaxis, :] / half_pi
-    return np.clip(np.sum(weights * integrand, axis=(-2, -1)), 0.0, 1.0)
+    phi, weights = _panel_rule(breaks)
+    spread = middle[..., np.newaxis] * np.cos(phi) ** 2 + smallest[..., np.newaxis] * np.sin(phi) ** 2
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio = np.maximum(largest[..., np.newaxis] / spread - 1.0, 0.0)
+        z = np.where(spread > 0.0, s[..., np.newaxis] * np.sqrt(ratio), np.inf)
+    average = np.sum(weights * _dawson_ratio(z), axis=-1) / half_pi
+    with np.errstate(invalid="ignore", over="ignore"):
+        out = special.erfc(s) + 2.0 / math.sqrt(math.pi) * s * np.exp(-s * s) * average
+    # A zero covariance leaves no error at all (s infinite: erfc 0, s exp(-s^2) 0 or NaN).
+    return np.clip(np.where(positive, np.nan_to_num(out, nan=0.0), 0.0), 0.0, 1.0)
 
 
 def quadratic_form_yield(covariance: np.ndarray, limit: float | np.ndarray) -> np.ndarray:

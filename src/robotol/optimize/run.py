@@ -305,9 +305,7 @@ def optimize_tolerances(
             model,
             costs,
             yield_target,
-            lambda tolerances: first_order_yields(
-                robot, poses, parameters, tolerances, yield_target.limit, **propagation
-            ),
+            first_order_yields(robot, poses, parameters, yield_target.limit, **propagation),
             **search,
         )
         allocation = yield_allocation.allocation

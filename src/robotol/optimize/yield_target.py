@@ -91,21 +91,26 @@ def first_order_yields(
     robot,
     poses: NominalPoses,
     parameters: tuple[str, ...],
-    tolerances: np.ndarray,
     limit: float,
     *,
     response: str,
     orientation_metric: str,
     distribution: str,
     k: float,
-) -> np.ndarray:
-    """Per-pose first-order out-of-spec probabilities (..., P) of tolerance sets (..., F), API units."""
+):
+    """The first-order model: a function of tolerance sets (..., F), API units, giving the per-pose out-of-spec
+    probabilities (..., P). The Jacobians are computed once, here."""
     response, metric = check_response(response, orientation_metric)
     indices = parameter_flat_indices(robot, parameters)
     jacobian = response_jacobian(robot, poses, response, metric)[..., indices]  # (P, 3, F)
-    variances = second_moment(distribution, k) * np.square(np.asarray(tolerances, dtype=float))  # (..., F)
-    covariance = np.einsum("pif,...f,pjf->...pij", jacobian, variances, jacobian)
-    return quadratic_form_out_of_spec(covariance, limit)
+    moment = second_moment(distribution, k)
+
+    def out_of_spec(tolerances: np.ndarray) -> np.ndarray:
+        variances = moment * np.square(np.asarray(tolerances, dtype=float))  # (..., F)
+        covariance = np.einsum("pif,...f,pjf->...pij", jacobian, variances, jacobian)
+        return quadratic_form_out_of_spec(covariance, limit)
+
+    return out_of_spec
 
 
 @dataclass(frozen=True, eq=False)
