@@ -59,7 +59,7 @@ def loop_seconds_per_evaluation(robot, inner, poses, count: int) -> float:
 
 
 def population_overhead(robot, inner, poses, repeats: int) -> None:
-    """Monte Carlo with the spec's population statistics against without, alternating runs (best of each)."""
+    """Monte Carlo with the spec's population statistics against without, alternating runs (best CPU time of each)."""
     puma = load_study(PUMA_EXAMPLE)
     studies = (
         ("rhino, 32 cases x 1 pose x 10,000", robot, inner, poses, 10_000, 0.05),
@@ -68,15 +68,20 @@ def population_overhead(robot, inner, poses, repeats: int) -> None:
     for name, arm, cases, nominal, samples, limit in studies:
         for label, bytes_ in (("exact quantiles", 64 * 2**20), ("histogram quantiles", 0)):
             without = with_population = float("inf")
-            for _ in range(max(3, repeats)):
-                start = time.perf_counter()
-                montecarlo_estimate(arm, cases, nominal, samples=samples, seed=0)
-                without = min(without, time.perf_counter() - start)
-                start = time.perf_counter()
-                montecarlo_estimate(arm, cases, nominal, samples=samples, seed=0, limit=limit, population_bytes=bytes_)
-                with_population = min(with_population, time.perf_counter() - start)
+            for repeat in range(max(4, repeats)):
+                # Alternate which runs first, so that a drift in the machine's load favours neither.
+                for with_spec in (False, True) if repeat % 2 == 0 else (True, False):
+                    options = {"limit": limit, "population_bytes": bytes_} if with_spec else {}
+                    # CPU time of this process: on a shared machine wall time mostly measures the neighbours.
+                    start = time.process_time()
+                    montecarlo_estimate(arm, cases, nominal, samples=samples, seed=0, **options)
+                    elapsed = time.process_time() - start
+                    if with_spec:
+                        with_population = min(with_population, elapsed)
+                    else:
+                        without = min(without, elapsed)
             print(
-                f"monte carlo {name}: {without:.3f} s without, {with_population:.3f} s with yield + quantiles "
+                f"monte carlo {name}: {without:.3f} s CPU without, {with_population:.3f} s with yield + quantiles "
                 f"({label}): {with_population / without:.3f} x"
             )
 

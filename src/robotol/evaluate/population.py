@@ -199,14 +199,21 @@ def _pose_major_counts(per_pose: np.ndarray, bins: HistogramBins, mask: np.ndarr
     worst = np.max(per_pose if every else per_pose[:, mask], axis=1)
     length = bins.count + 2
     empty = per_pose.shape[2] == 0
+    histogram = _bincount(bins.index(per_pose), length)
+    # With one spec pose the worst pose is that pose: its histogram is already counted.
+    spec_count = int(mask.sum())
+    if spec_count == 1:
+        worst_histogram = histogram[:, int(np.flatnonzero(mask)[0])].copy()
+    else:
+        worst_histogram = _bincount(bins.index(worst), length)
     return PopulationCounts(
         bins=bins,
         spec_poses=mask,
         samples=int(per_pose.shape[2]),
         within=np.sum(ok, axis=2, dtype=np.int64),
         within_all=np.sum(np.all(ok if every else ok[:, mask], axis=1), axis=1, dtype=np.int64),
-        histogram=_bincount(bins.index(per_pose), length),
-        worst_histogram=_bincount(bins.index(worst), length),
+        histogram=histogram,
+        worst_histogram=worst_histogram,
         maximum=np.full(per_pose.shape[:2], -np.inf) if empty else np.max(per_pose, axis=2),
         minimum=np.full(per_pose.shape[:2], np.inf) if empty else np.min(per_pose, axis=2),
         worst_sum=np.sum(worst, axis=1),
@@ -426,10 +433,15 @@ def population_statistics(
     worst_maximum = np.max(counts.maximum[:, counts.spec_poses], axis=1)
     if stored is not None:
         per_pose = stored if stored_pose_major else np.moveaxis(stored, 1, -1)  # (cases, P, N)
-        spec = per_pose[:, counts.spec_poses]
         quantiles = _exact_quantiles(per_pose)
-        worst_quantiles = _exact_quantiles(np.max(spec, axis=1))
-        pooled_quantiles = _exact_quantiles(spec.reshape(spec.shape[0], -1))
+        spec_indices = np.flatnonzero(counts.spec_poses)
+        if spec_indices.size == 1:
+            # One spec pose: its error is the worst pose's and the pooled one.
+            worst_quantiles = pooled_quantiles = quantiles[:, spec_indices[0]]
+        else:
+            spec = per_pose[:, spec_indices]
+            worst_quantiles = _exact_quantiles(np.max(spec, axis=1))
+            pooled_quantiles = _exact_quantiles(spec.reshape(spec.shape[0], -1))
         method, resolution = "exact", 0.0
     else:
         quantiles = _histogram_quantiles(counts.histogram, bins, counts.maximum, samples)
