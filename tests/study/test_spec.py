@@ -114,3 +114,19 @@ def test_a_spec_needs_monte_carlo():
     text = PLANAR.replace("[estimators.montecarlo]\nsamples = 20000\nseed = 4\nconfidence = 0.999\n", "")
     with pytest.raises(StudyFileError, match=r"needs the Monte Carlo estimator"):
         load_study(_study("position = { max = 0.1 }", text))
+
+
+def test_orientation_limit_in_degrees_reproduces_the_closed_form():
+    # theta1 alone turns the planar hand about z: the orientation error is |d theta1| in degrees, sigma = 0.02 deg.
+    text = PLANAR.replace(
+        '[[factors]]\nparameter = "a1"\ntolerances = [0.01, 0.02]\n'
+        '[[factors]]\nparameter = "d1"\ntolerances = [0.01, 0.02]\n',
+        '[[factors]]\nparameter = "theta1"\ntolerances_deg = [0.02, 0.04]\n',
+    ).replace("[estimators.montecarlo]", '[responses]\nmeasure = "orientation"\n[estimators.montecarlo]')
+    result = run_study(_study("orientation = { max = 0.03 }", text))
+    spec = result.spec.response("orientation")
+    assert spec.unit == "deg" and spec.limit == 0.03
+    case = spec.cases[0]
+    exact = math.erf(1.5 / math.sqrt(2.0))
+    assert case.yield_low <= exact <= case.yield_high
+    assert abs(case.per_pose[0].analytic_yield - exact) < 1e-6
