@@ -98,3 +98,11 @@ def test_iso9283_example_runs(path):
     assert result.pose_names == ("P1", "P2", "P3", "P4", "P5")
     assert np.all(result.units.ap > 0) and np.all(result.units.rp > 0)
     assert result.statistics.ap_within_all is not None and result.statistics.rp_within_all is not None
+
+
+def test_puma_example_reports_its_yield():
+    result = _run_example(EXAMPLES / "puma560_workspace.toml")
+    spec = result.spec.response("position")
+    assert spec.limit == 0.4 and spec.unit == "mm" and len(spec.poses) == len(result.poses.names)
+    assert all(0.0 <= case.yield_low <= case.yield_fraction <= case.yield_high <= 1.0 for case in spec.cases)
+    assert any("% of robots within 0.4 mm at every pose" in line for line in findings(result))

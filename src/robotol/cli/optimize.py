@@ -47,7 +47,7 @@ def _run(arguments: argparse.Namespace) -> int:
     from robotol.study.optimize_section import optimize_study
 
     result = optimize_study(arguments.study)
-    if not result.allocation.feasible:
+    if not result.feasible:
         raise InfeasibleTargetError(infeasible_message(result))
     if not result.allocation.converged:
         raise RobotolError(unconverged_message(result))

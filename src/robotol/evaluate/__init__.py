@@ -14,6 +14,8 @@ analytic_estimate
     First-order propagation through the parameter Jacobian (one Jacobian per pose).
 Estimate, TaguchiEstimate, MonteCarloEstimate, AnalyticEstimate
     Typed results (see robotol.evaluate.results).
+error_covariances, quadratic_form_yield
+    The first-order yield at a pose: P(error <= limit) for the Gaussian quadratic form of J delta.
 DISTRIBUTIONS, second_moment
     Deviation distributions and their second moments.
 JointNoise, joint_noise, iso9283_units, iso9283_population, population_statistics, Iso9283Units, Iso9283Statistics
@@ -23,6 +25,7 @@ See docs/experiment.md for the whole API.
 """
 
 from robotol.evaluate.analytic import analytic_estimate
+from robotol.evaluate.analytic_yield import error_covariances, quadratic_form_yield
 from robotol.evaluate.distributions import DISTRIBUTIONS, second_moment
 from robotol.evaluate.iso9283 import (
     Iso9283Statistics,
@@ -53,12 +56,14 @@ __all__ = [
     "TaguchiEstimate",
     "analytic_estimate",
     "cartesian_poses",
+    "error_covariances",
     "iso9283_population",
     "iso9283_units",
     "joint_noise",
     "joint_poses",
     "montecarlo_estimate",
     "population_statistics",
+    "quadratic_form_yield",
     "response_errors",
     "second_moment",
     "taguchi_errors",

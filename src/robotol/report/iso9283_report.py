@@ -17,7 +17,6 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from matplotlib.figure import Figure as MatplotlibFigure
 
 from robotol.atomic import atomic_directory
 from robotol.report.document import (
@@ -30,7 +29,7 @@ from robotol.report.document import (
     render_html,
     render_markdown,
 )
-from robotol.report.figures import Figure, png_bytes
+from robotol.report.figures import Figure, new_figure, png_bytes
 from robotol.report.format import format_number
 from robotol.report.study_report import FIGURE_DIRECTORY
 from robotol.report.tables import csv_text, markdown_table
@@ -166,7 +165,7 @@ def _distribution_figure(result: Iso9283StudyResult, which: str) -> Figure:
     values = (result.units.ap if which == "ap" else result.units.rp) * scale
     limit = result.statistics.ap_limit if which == "ap" else result.statistics.rp_limit
     label = "AP" if which == "ap" else "RP"
-    figure = MatplotlibFigure(figsize=(6.4, 3.8))
+    figure = new_figure(figsize=(6.4, 3.8))
     axes = figure.add_subplot()
     top = float(values.max())
     if limit is not None:

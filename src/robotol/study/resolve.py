@@ -37,6 +37,7 @@ from robotol.study.loader import StudyFile
 from robotol.study.problems import format_value
 from robotol.study.rpy_check import rpy_inflation_of_poses
 from robotol.study.schema import AnalysisSection
+from robotol.study.spec import ResponseLimit, resolve_spec
 
 MIN_RELATIVE_TOLERANCE = 1e-12
 """Smallest tolerance relative to the arm's size (a length tolerance over the reach bound, an angle tolerance in
@@ -104,6 +105,8 @@ class ResolvedStudy:
     rpy_inflation : ndarray (P,) or None
         When orientation is measured with ``"rpy"``: how much that metric overstates the rotation at each pose
         (:func:`robotol.study.rpy_check.rpy_inflation_of_poses`); None otherwise.
+    spec_limits : tuple of ResponseLimit
+        The ``[spec]`` limits, one per response with a limit (:mod:`robotol.study.spec`); empty without one.
     """
 
     study: StudyFile
@@ -121,6 +124,7 @@ class ResolvedStudy:
     analysis_plans: tuple[AnalysisPlan, ...] = ()
     inner_placement: Placement | None = None
     rpy_inflation: np.ndarray | None = None
+    spec_limits: tuple[ResponseLimit, ...] = ()
 
     @property
     def factor_names(self) -> tuple[str, ...]:
@@ -131,6 +135,10 @@ class ResolvedStudy:
     def nominal_rpy_deg(self) -> np.ndarray:
         """Nominal roll, pitch, yaw (phi, Gamma, psi of Rz Ry Rx) of the poses, degrees, (P, 3)."""
         return np.degrees(rpy_angles(np.asarray(self.poses.rotation)))
+
+    def spec_limit(self, response: str) -> ResponseLimit | None:
+        """The ``[spec]`` limit of ``response``, or ``None``."""
+        return next((item for item in self.spec_limits if item.response == response), None)
 
     def analysis_plan(self, response: str) -> AnalysisPlan:
         """The :class:`AnalysisPlan` of ``response``; raises :class:`RobotolError` listing the studied responses."""
@@ -161,6 +169,7 @@ def resolve_study(study: StudyFile) -> ResolvedStudy:
     interactions = _anova_interactions(config, config.analysis)
     _check_optimize(study, factors)
     check_iso9283(study, robot, factors)
+    spec_limits = resolve_spec(study, robot, poses, responses, estimators)
     return ResolvedStudy(
         study=study,
         robot=robot,
@@ -181,6 +190,7 @@ def resolve_study(study: StudyFile) -> ResolvedStudy:
             if "orientation" in responses and config.responses.orientation_metric == "rpy"
             else None
         ),
+        spec_limits=spec_limits,
     )
 
 

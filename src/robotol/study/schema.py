@@ -23,6 +23,7 @@ from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 from robotol.study.iso9283_section import Iso9283Section
 from robotol.study.optimize_section import OptimizeSection
+from robotol.study.spec_section import SpecSection
 
 SCHEMA_VERSION = 1
 ESTIMATOR_NAMES: tuple[str, ...] = ("taguchi", "montecarlo", "analytic")
@@ -314,6 +315,7 @@ class StudyConfig(_Section):
     analysis: AnalysisSection = AnalysisSection()
     optimize: OptimizeSection | None = None
     iso9283: Iso9283Section | None = None
+    spec: SpecSection | None = None
 
     @field_validator("schema_version")
     @classmethod
