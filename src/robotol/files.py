@@ -1,6 +1,7 @@
 """Reading user input: files without trusting their size or kind, and numbers typed by users.
 
-Public names: ``read_bounded``, ``decode_text``, ``parse_number``, ``parse_integer``, ``NUMBER_FORM``.
+Public names: ``read_bounded``, ``decode_text``, ``parse_number``, ``parse_number_cells``, ``parse_integer``,
+``NUMBER_FORM``.
 """
 
 from __future__ import annotations
@@ -45,6 +46,23 @@ def parse_number(text: str) -> float:
     if not math.isfinite(value):
         raise ValueError(f"{text!r} is not a finite number (beyond the float range)")
     return value
+
+
+def parse_number_cells(cells: list[str]) -> list[float]:
+    """The numbers of one CSV row's ``cells`` (each by :func:`parse_number`).
+
+    Raises ``ValueError`` naming the 1-based column: ``column 3 is empty (missing value)`` or ``column 3: <why>``;
+    callers prefix the file and line.
+    """
+    values = []
+    for column, cell in enumerate(cells, start=1):
+        if not cell.strip():
+            raise ValueError(f"column {column} is empty (missing value)")
+        try:
+            values.append(parse_number(cell))
+        except ValueError as error:
+            raise ValueError(f"column {column}: {error}") from None
+    return values
 
 
 def parse_integer(text: str) -> int:

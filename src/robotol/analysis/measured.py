@@ -26,7 +26,7 @@ import numpy as np
 
 from robotol.errors import DataFileError
 from robotol.evaluate.sn import signal_to_noise, validate_sn_kind
-from robotol.files import decode_text, parse_number, read_bounded
+from robotol.files import decode_text, parse_number_cells, read_bounded
 
 MAX_FILE_BYTES = 64 * 2**20
 """Largest measured-data file read, bytes (64 MiB: millions of measurements)."""
@@ -111,15 +111,10 @@ def read_measurements(path: str | os.PathLike[str], runs: int | None = None) -> 
         cells = [cell.strip() for cell in row]
         if len(cells) != width:
             raise DataFileError(f"{source}: line {number}: {len(cells)} cells, expected {width} (missing cells?)")
-        values = []
-        for column, cell in enumerate(cells, start=1):
-            if not cell:
-                raise DataFileError(f"{source}: line {number}: column {column} is empty (missing value)")
-            try:
-                values.append(parse_number(cell))
-            except ValueError as error:
-                raise DataFileError(f"{source}: line {number}: column {column}: {error}") from None
-        rows.append(values)
+        try:
+            rows.append(parse_number_cells(cells))
+        except ValueError as error:
+            raise DataFileError(f"{source}: line {number}: {error}") from None
     if runs is not None and len(rows) != runs:
         raise DataFileError(f"{source}: {len(rows)} data rows, expected {runs} (one per run of the array)")
     array = np.array(rows, dtype=float)

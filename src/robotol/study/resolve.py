@@ -32,6 +32,7 @@ from robotol.kinematics.inverse import inverse_kinematics, length_scale
 from robotol.kinematics.metrics import rotation_from_rpy
 from robotol.study.checks import AUTO, FULL_FACTORIAL, RESPONSES_OF_MEASURE, factor_names, parameter_kind
 from robotol.study.loader import StudyFile
+from robotol.study.pose_sets import ResolvedPoseSet, resolve_pose_sets
 from robotol.study.problems import format_value
 from robotol.study.schema import AnalysisSection
 
@@ -98,6 +99,8 @@ class ResolvedStudy:
         One per response, in the order of ``responses``: the settings each response is analysed with.
     inner_placement : Placement or None
         The inner design's alias structure and repeated runs (:func:`inner_placement`).
+    pose_sets : tuple of ResolvedPoseSet
+        The ``[[pose_sets]]``, generated; their poses follow the ``[[poses]]`` in ``poses``, set by set.
     """
 
     study: StudyFile
@@ -114,6 +117,7 @@ class ResolvedStudy:
     interactions: tuple[tuple[str, str], ...]
     analysis_plans: tuple[AnalysisPlan, ...] = ()
     inner_placement: Placement | None = None
+    pose_sets: tuple[ResolvedPoseSet, ...] = ()
 
     @property
     def factor_names(self) -> tuple[str, ...]:
@@ -137,7 +141,7 @@ def resolve_study(study: StudyFile) -> ResolvedStudy:
     """Build and check everything the pipeline needs; raises a located :class:`StudyFileError` on any problem."""
     config = study.config
     robot = _robot(study)
-    poses, sources = _poses(study, robot)
+    poses, sources, pose_sets = _poses(study, robot)
     factors = _factors(study, robot)
     inner = _inner(study, factors)
     noise = _noise(study, len(factors))
@@ -163,6 +167,7 @@ def resolve_study(study: StudyFile) -> ResolvedStudy:
         interactions=interactions,
         analysis_plans=plans,
         inner_placement=inner_placement(study, inner),
+        pose_sets=pose_sets,
     )
 
 
@@ -252,7 +257,7 @@ def _check_joint_limits(
     )
 
 
-def _poses(study: StudyFile, robot: Robot) -> tuple[NominalPoses, tuple[str, ...]]:
+def _poses(study: StudyFile, robot: Robot) -> tuple[NominalPoses, tuple[str, ...], tuple[ResolvedPoseSet, ...]]:
     joints = []
     sources = []
     names = []
@@ -281,11 +286,18 @@ def _poses(study: StudyFile, robot: Robot) -> tuple[NominalPoses, tuple[str, ...
             raise study.error((*path, "position"), f"target ({what}) of pose {name!r}: {error}") from None
         joints.append(np.asarray(solution, dtype=float))
         sources.append("target")
+    pose_sets = resolve_pose_sets(study, robot, tuple(names))
+    for pose_set in pose_sets:
+        joints.extend(pose_set.joints)
+        names.extend(pose_set.names)
+        sources.extend(["joints" if pose_set.space == "joint" else "target"] * pose_set.count)
+    if not joints:
+        raise study.error(("poses",), "the study has no poses: give [[poses]] entries, [[pose_sets]], or both")
     try:
         poses = joint_poses(robot, np.stack(joints), names=names)
     except RobotolError as error:
         raise study.error(("poses",), str(error)) from None
-    return poses, tuple(sources)
+    return poses, tuple(sources), pose_sets
 
 
 def _check_length_tolerances(

@@ -8,7 +8,8 @@ Units are explicit in the keys: ``*_deg`` keys are degrees; ``tolerances`` and `
 length unit (the robot file declares it).
 
 Public names: ``SCHEMA_VERSION``, ``StudyConfig`` and its sections (``StudySection``, ``RobotSection``,
-``PoseSection``, ``FactorSection``, ``InnerDesignSection``, ``OuterDesignSection``, ``DesignSection``,
+``PoseSection``, ``PoseSetSection``, ``WorkspaceSection``, ``RunSection``, ``FactorSection``,
+``InnerDesignSection``, ``OuterDesignSection``, ``DesignSection``,
 ``ResponsesSection``, ``TaguchiSection``, ``MonteCarloSection``, ``AnalyticSection``, ``EstimatorsSection``,
 ``AnalysisSection``, ``AnalysisOverrideSection``), ``ESTIMATOR_NAMES``, ``ANALYSIS_KEYS``, ``RESPONSE_NAMES``,
 ``MIN_SAMPLES``, ``MAX_SAMPLES``, ``as_immutable``.
@@ -76,6 +77,69 @@ class PoseSection(_Section):
     rpy_deg: tuple[FiniteFloat, FiniteFloat, FiniteFloat] | None = None
     rotation: tuple[Row3, Row3, Row3] | None = None
     initial_deg: tuple[FiniteFloat, ...] | None = None
+
+
+MAX_POSE_SET_POINTS = 100_000
+"""Most points of one pose set (and most poses of a study): the results hold an S/N per case and pose."""
+PoseSetMethod = Literal["grid", "sobol", "latin-hypercube", "csv"]
+Range = tuple[FiniteFloat, FiniteFloat]
+Points = Annotated[int, Field(ge=1, le=MAX_POSE_SET_POINTS)]
+
+
+class PoseSetSection(_Section):
+    """``[[pose_sets]]``: many nominal poses at once (beside or instead of ``[[poses]]``).
+
+    ``space = "joint"``: joint values within ``ranges_deg`` (one ``[low, high]`` per joint, degrees for revolute
+    joints, the length unit for prismatic ones; default the joint limits). ``space = "cartesian"``: tool positions
+    in the box ``box_low`` .. ``box_high`` (length unit) with the orientation ``rpy_deg`` or ``rotation`` (none:
+    position only), each solved by inverse kinematics from ``initial_deg``; unreachable points are listed in the
+    results and left out. ``method``: ``"grid"`` (``points`` per axis: one count, or one per joint / per x, y,
+    z), ``"sobol"`` or ``"latin-hypercube"`` (``samples`` points, scrambled with ``seed``) or ``"csv"`` (``file``,
+    relative to the study file: one pose a row, n joint values, or x, y, z [, rpy in degrees] for a Cartesian
+    set). ``name``: the prefix of the poses' names (``name-0001``, ...; default the method).
+    """
+
+    name: Name | None = None
+    space: Literal["joint", "cartesian"] = "joint"
+    method: PoseSetMethod
+    points: Points | tuple[Points, ...] | None = None
+    samples: Points | None = None
+    seed: Annotated[int, Field(ge=0, lt=2**63)] = 0
+    ranges_deg: tuple[Range, ...] | None = None
+    box_low: Row3 | None = None
+    box_high: Row3 | None = None
+    rpy_deg: Row3 | None = None
+    rotation: tuple[Row3, Row3, Row3] | None = None
+    initial_deg: tuple[FiniteFloat, ...] | None = None
+    file: Annotated[str, Field(min_length=1)] | None = None
+
+
+class WorkspaceSection(_Section):
+    """``[workspace]``: how the per-pose results of the pose sets are summarised.
+
+    ``sn_threshold_db``: the S/N the workspace share is measured against (the share of poses, and of volume for a
+    Cartesian grid, at or above it). ``case``: the tolerance case whose per-pose S/N is mapped (1-based or
+    ``"loosest"``; default the analysis' reference case). ``map_joints``: the two joints (1-based) of the
+    joint-space heat map and of the regions of a joint set (default the first two whose values vary).
+    ``region_bins``: each region axis is cut into this many equal ranges.
+    """
+
+    sn_threshold_db: FiniteFloat | None = None
+    case: Any = None
+    map_joints: tuple[Annotated[int, Field(ge=1, le=64)], Annotated[int, Field(ge=1, le=64)]] | None = None
+    region_bins: Annotated[int, Field(ge=1, le=10)] = 2
+
+    @field_validator("case")
+    @classmethod
+    def _case(cls, value: Any) -> int | str | None:
+        return _check_reference_case(value)
+
+
+class RunSection(_Section):
+    """``[run]``: how the run uses the machine. ``memory_mib``: the working-memory budget every estimator chunks
+    its batches under (MiB; default 64)."""
+
+    memory_mib: Annotated[int, Field(ge=1, le=2**20)] = 64
 
 
 class FactorSection(_Section):
@@ -299,7 +363,10 @@ class StudyConfig(_Section):
     schema_version: int
     study: StudySection
     robot: RobotSection
-    poses: Annotated[tuple[PoseSection, ...], Field(min_length=1, max_length=10_000)]
+    poses: Annotated[tuple[PoseSection, ...], Field(max_length=10_000)] = ()
+    pose_sets: Annotated[tuple[PoseSetSection, ...], Field(min_length=1, max_length=100)] | None = None
+    workspace: WorkspaceSection | None = None
+    run: RunSection | None = None
     factors: Annotated[tuple[FactorSection, ...], Field(min_length=1, max_length=200)]
     design: DesignSection = DesignSection()
     responses: ResponsesSection = ResponsesSection()
