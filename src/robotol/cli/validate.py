@@ -5,7 +5,9 @@ from __future__ import annotations
 import argparse
 
 from robotol.cli._output import add_format_option, print_json
-from robotol.study import load_study, planned_evaluations
+from robotol.report.format import format_number
+from robotol.study import load_study
+from robotol.study.planning import RunPlan, plan_run
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -14,7 +16,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "validate",
         help="check a study file (schema, robot, poses, designs) without running it",
         description="Validate a study file: the schema, the robot, inverse kinematics of Cartesian targets, the "
-        "inner and outer designs and the analysis terms. Prints one OK line, or one error line (exit 2).",
+        "inner and outer designs and the analysis terms. Prints one OK line (with the planned evaluations, the "
+        "memory budget and, above 10^8 evaluations, the run time estimated by a short calibration; then a line "
+        "per pose set), or one error line (exit 2).",
     )
     parser.add_argument("study", help="the study file (TOML)")
     add_format_option(parser)
@@ -25,6 +29,7 @@ def validate_command(arguments: argparse.Namespace) -> int:
     """Validate; print the one-line summary; return the exit code (errors raise and exit 2)."""
     resolved = load_study(arguments.study)
     config = resolved.study.config
+    plan = plan_run(resolved)
     summary = {
         "valid": True,
         "study": config.study.name,
@@ -36,7 +41,11 @@ def validate_command(arguments: argparse.Namespace) -> int:
         "outer_array": resolved.noise.array.name,
         "responses": list(resolved.responses),
         "estimators": list(resolved.estimators),
-        "planned_evaluations": planned_evaluations(resolved),
+        "planned_evaluations": plan.evaluations,
+        "memory_budget_bytes": plan.memory_bytes,
+        "estimated_seconds": plan.seconds,
+        "estimate_basis": plan.basis,
+        "unreachable_points": sum(len(pose_set.unreachable_names) for pose_set in resolved.pose_sets),
     }
     if arguments.format == "json":
         print_json(summary)
@@ -45,6 +54,34 @@ def validate_command(arguments: argparse.Namespace) -> int:
         f"OK {arguments.study}: study {config.study.name!r}, robot {resolved.robot.name}, "
         f"{resolved.poses.count} pose(s), {len(resolved.factors)} factors, {resolved.inner.cases} cases "
         f"({resolved.inner.array.name} x {resolved.noise.array.name}), responses {', '.join(resolved.responses)}, "
-        f"estimators {', '.join(resolved.estimators)}, {planned_evaluations(resolved)} evaluations planned"
+        f"estimators {', '.join(resolved.estimators)}, {plan.evaluations} evaluations planned; {_plan_text(plan)}"
     )
+    for pose_set in resolved.pose_sets:
+        left_out = len(pose_set.unreachable_names)
+        unreachable = f", {left_out} unreachable left out ({_listed(pose_set.unreachable_names)})" if left_out else ""
+        print(
+            f"  pose set {pose_set.prefix!r}: {pose_set.space} {pose_set.method}, {pose_set.generated} points, "
+            f"{pose_set.count} poses{unreachable}"
+        )
     return 0
+
+
+def _listed(names: tuple[str, ...], most: int = 5) -> str:
+    shown = ", ".join(names[:most])
+    return shown if len(names) <= most else f"{shown} and {len(names) - most} more"
+
+
+def _plan_text(plan: RunPlan) -> str:
+    """The run's cost in one line: memory budget and, for a long run, the estimated time and how it was found."""
+    memory = f"memory budget {plan.memory_bytes / 2**20:g} MiB"
+    if plan.seconds is None:
+        return memory
+    return f"{memory}; estimated run time {_duration(plan.seconds)} ({plan.basis})"
+
+
+def _duration(seconds: float) -> str:
+    if seconds < 120:
+        return f"{format_number(seconds, 2)} s"
+    if seconds < 7200:
+        return f"{format_number(seconds / 60, 2)} min"
+    return f"{format_number(seconds / 3600, 3)} h"

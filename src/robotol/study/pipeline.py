@@ -1,6 +1,7 @@
 """The pipeline of a study: resolve, run every estimator on every response, analyse, collect a typed result.
 
 Public names: ``run_study(path_or_config, *, progress=None) -> StudyResult``, ``planned_evaluations(resolved)``,
+``memory_budget(resolved) -> bytes``,
 ``load_study(path_or_config) -> ResolvedStudy``, ``ProgressCallback``.
 """
 
@@ -17,6 +18,7 @@ from robotol.analysis import anova, percent_improvement, predict, response_table
 from robotol.design.factors import ToleranceCases
 from robotol.design.inner import InnerDesign
 from robotol.errors import RobotolError
+from robotol.evaluate._batch import DEFAULT_MEMORY_BYTES
 from robotol.evaluate.analytic import analytic_estimate
 from robotol.evaluate.distributions import second_moment
 from robotol.evaluate.montecarlo import montecarlo_estimate
@@ -53,6 +55,15 @@ def load_study(path_or_config: str | os.PathLike[str] | StudyConfig | StudyFile)
     else:
         raise RobotolError(f"run_study takes a study file path or a StudyConfig; got {type(path_or_config).__name__}")
     return resolve_study(study)
+
+
+def memory_budget(resolved: ResolvedStudy) -> int:
+    """The working-memory budget (bytes) every estimator's ``memory_bytes`` gets: ``[run] memory_mib`` or the
+    estimators' default."""
+    section = resolved.study.config.run
+    if section is None or section.memory_mib is None:
+        return DEFAULT_MEMORY_BYTES
+    return section.memory_mib * 2**20
 
 
 def planned_evaluations(resolved: ResolvedStudy) -> int:
@@ -109,7 +120,13 @@ def _estimate(
     sn_low = sn_high = None
     if estimator == "taguchi":
         result = taguchi_estimate(
-            robot, cases, poses, noise=resolved.noise, response=response, orientation_metric=metric
+            robot,
+            cases,
+            poses,
+            noise=resolved.noise,
+            response=response,
+            orientation_metric=metric,
+            memory_bytes=memory_budget(resolved),
         )
         columns = ", ".join(str(column) for column in resolved.noise.one_based_columns)
         settings = (
@@ -137,6 +154,7 @@ def _estimate(
             response=response,
             orientation_metric=metric,
             confidence=section.confidence,
+            memory_bytes=memory_budget(resolved),
             progress=progress.partial(cases.cases * poses.count),
         )
         sn_low, sn_high = result.sn_low, result.sn_high

@@ -136,10 +136,10 @@ class WorkspaceSection(_Section):
 
 
 class RunSection(_Section):
-    """``[run]``: how the run uses the machine. ``memory_mib``: the working-memory budget every estimator chunks
-    its batches under (MiB; default 64)."""
+    """``[run]``: how the run uses the machine. ``memory_mib``: the working-memory budget (MiB) every estimator
+    with a ``memory_bytes`` argument chunks its batches under (default the estimators' own, 64 MiB)."""
 
-    memory_mib: Annotated[int, Field(ge=1, le=2**20)] = 64
+    memory_mib: Annotated[int, Field(ge=1, le=2**20)] | None = None
 
 
 class FactorSection(_Section):
