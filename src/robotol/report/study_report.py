@@ -28,6 +28,8 @@ from robotol.report.document import (
 from robotol.report.figures import Figure, study_figures
 from robotol.report.format import format_number
 from robotol.report.tables import csv_text
+from robotol.report.workspace_figures import workspace_figures
+from robotol.report.workspace_text import workspace_blocks, workspace_findings
 from robotol.study.result import DeviationSpread, SNEstimate, StudyAnalysis, StudyResult, result_json_text
 from robotol.study.tables import (
     anova_table,
@@ -229,6 +231,7 @@ def findings(result: StudyResult) -> tuple[str, ...]:
     for response in result.responses:
         lines += _response_findings(result, result.analysis(response))
     lines += design_findings(result)
+    lines += workspace_findings(result)
     if len(result.estimators) > 1:
         for response in result.responses:
             estimator = result.primary_estimator_of(response)
@@ -310,7 +313,7 @@ def _analysis_blocks(result: StudyResult, analysis: StudyAnalysis, figures: dict
 
 def study_document(result: StudyResult, figures: tuple[Figure, ...] | None = None) -> Document:
     """The report of ``result`` as a :class:`Document` (figures drawn if not given)."""
-    drawn = study_figures(result) if figures is None else figures
+    drawn = study_figures(result) + workspace_figures(result) if figures is None else figures
     by_name = {figure.name: figure for figure in drawn}
     blocks: list[Block] = []
     if result.config.study.description:
@@ -342,6 +345,7 @@ def study_document(result: StudyResult, figures: tuple[Figure, ...] | None = Non
             key = f"sn_per_pose_{response}_{result.primary_estimator_of(response)}"
             if key in by_name:
                 blocks.append(FigureBlock(by_name[key]))
+    blocks += workspace_blocks(result, by_name)
     blocks += [Heading("Kinematics evaluations"), TableBlock(evaluations_table(result))]
     return Document(f"robotol study: {result.config.study.name}", tuple(blocks))
 
@@ -357,7 +361,7 @@ def write_study_report(result: StudyResult, directory: str | os.PathLike[str], *
     OutputError
         If the directory cannot be written safely.
     """
-    figures = study_figures(result)
+    figures = study_figures(result) + workspace_figures(result)
     document = study_document(result, figures)
     with atomic_directory(directory, force=force) as staging:
         (staging / "results.json").write_text(result_json_text(result), encoding="utf-8")

@@ -38,6 +38,7 @@ from robotol.study.result import (
 )
 from robotol.study.schema import StudyConfig
 from robotol.study.tightening import direct_tightening
+from robotol.study.workspace import workspace_summary
 from robotol.study.zero_error import guard_zero_error
 
 ProgressCallback = Callable[[int, int], None]
@@ -376,4 +377,5 @@ def run_study(
         estimates=estimates,
         analyses=analyses,
         primary_estimator=resolved.analysis_estimator,
+        workspace=workspace_summary(resolved, estimates) if resolved.pose_sets else None,
     )

@@ -58,6 +58,9 @@ class ResolvedPoseSet:
     axis_names : tuple of str, (d,)
         ``"joint 1"``, ... or ``"x"``, ``"y"``, ``"z"``.
     axis_units : tuple of str, (d,)
+    lower, upper : ndarray (d,)
+        The set's box in those coordinates: the ranges or joint limits, the Cartesian box, or the span of a CSV
+        file's rows.
     weights : ndarray (R,) or None
         The volume each pose stands for (length unit cubed), for a Cartesian grid or sample; ``None`` otherwise.
     box_volume : float or None
@@ -77,6 +80,8 @@ class ResolvedPoseSet:
     coordinates: np.ndarray
     axis_names: tuple[str, ...]
     axis_units: tuple[str, ...]
+    lower: np.ndarray
+    upper: np.ndarray
     weights: np.ndarray | None
     box_volume: float | None
     unreachable_names: tuple[str, ...]
@@ -198,6 +203,7 @@ def _joint_set(study: StudyFile, path: tuple, section: PoseSetSection, robot: Ro
     units = tuple(robot.length_unit if prismatic else "deg" for prismatic in robot.prismatic)
     if section.method == "csv":
         values, lines = _csv_rows(study, path, section, robot.n_joints)
+        low, high = values.min(axis=0), values.max(axis=0)
         for row, line in zip(values, lines, strict=True):
             outside = robot.joints_outside_limits(robot.joints_from_degrees(row))
             if outside.size:
@@ -225,6 +231,8 @@ def _joint_set(study: StudyFile, path: tuple, section: PoseSetSection, robot: Ro
         coordinates=values,
         axis_names=tuple(f"joint {joint + 1}" for joint in range(robot.n_joints)),
         axis_units=units,
+        lower=np.asarray(low, dtype=float),
+        upper=np.asarray(high, dtype=float),
         weights=None,
         box_volume=None,
         unreachable_names=(),
@@ -242,6 +250,7 @@ def _cartesian_set(
     if section.method == "csv":
         values, _ = _csv_rows(study, path, section, (3, 6))
         positions = values[:, :3]
+        low, high = positions.min(axis=0), positions.max(axis=0)
         if values.shape[1] == 6:
             if rotation is not None:
                 raise study.error(
@@ -303,6 +312,8 @@ def _cartesian_set(
         coordinates=positions[reachable],
         axis_names=CARTESIAN_AXES,
         axis_units=(robot.length_unit,) * 3,
+        lower=low,
+        upper=high,
         weights=None if weights is None else weights[reachable],
         box_volume=box_volume,
         unreachable_names=tuple(name for name, kept in zip(names, reachable, strict=True) if not kept),

@@ -101,6 +101,8 @@ class ResolvedStudy:
         The inner design's alias structure and repeated runs (:func:`inner_placement`).
     pose_sets : tuple of ResolvedPoseSet
         The ``[[pose_sets]]``, generated; their poses follow the ``[[poses]]`` in ``poses``, set by set.
+    workspace_case : int or None
+        0-based case of ``[workspace] case`` (``None``: each response's reference case).
     """
 
     study: StudyFile
@@ -118,6 +120,7 @@ class ResolvedStudy:
     analysis_plans: tuple[AnalysisPlan, ...] = ()
     inner_placement: Placement | None = None
     pose_sets: tuple[ResolvedPoseSet, ...] = ()
+    workspace_case: int | None = None
 
     @property
     def factor_names(self) -> tuple[str, ...]:
@@ -152,6 +155,7 @@ def resolve_study(study: StudyFile) -> ResolvedStudy:
     reference = _reference_case(study, inner, ("analysis", "reference_case"), config.analysis.reference_case)
     interactions = _anova_interactions(config, config.analysis)
     _check_optimize(study, factors)
+    workspace_case = _workspace(study, robot, inner)
     return ResolvedStudy(
         study=study,
         robot=robot,
@@ -168,6 +172,7 @@ def resolve_study(study: StudyFile) -> ResolvedStudy:
         analysis_plans=plans,
         inner_placement=inner_placement(study, inner),
         pose_sets=pose_sets,
+        workspace_case=workspace_case,
     )
 
 
@@ -558,6 +563,25 @@ def _dry_run_analysis(
         anova(inner.levels, placeholder, names, [list(pair) for pair in interactions], pool=list(settings.pool))
     except RobotolError as error:
         raise study.error(pool_path, f"got {format_value(list(settings.pool))}; {error}") from None
+
+
+def _workspace(study: StudyFile, robot: Robot, inner: InnerDesign) -> int | None:
+    """The 0-based ``[workspace] case`` (``None`` when not given); the map joints must be joints of the robot."""
+    section = study.config.workspace
+    if section is None:
+        return None
+    if section.map_joints is not None:
+        for position, joint in enumerate(section.map_joints):
+            if joint > robot.n_joints:
+                raise study.error(
+                    ("workspace", "map_joints", position),
+                    f"got {joint}; robot {robot.name!r} has joints 1..{robot.n_joints}",
+                )
+        if section.map_joints[0] == section.map_joints[1]:
+            raise study.error(("workspace", "map_joints"), "give two different joints")
+    if section.case is None:
+        return None
+    return _reference_case(study, inner, ("workspace", "case"), section.case)
 
 
 def _check_optimize(study: StudyFile, factors: tuple[ToleranceFactor, ...]) -> None:

@@ -31,6 +31,7 @@ from robotol.errors import RobotolError, StudyFileError
 from robotol.evaluate.sn import sn_from_mean_square
 from robotol.study.schema import StudyConfig
 from robotol.study.tightening import DirectTighteningChoice, TighteningBasis
+from robotol.study.workspace import WorkspaceSummary
 
 RESULT_FORMAT = "robotol-study-result/1"
 AGGREGATES = ("mean", "worst", "pooled")
@@ -280,6 +281,9 @@ class StudyResult:
         One per response and estimator.
     primary_estimator : str
         The estimator the analysis headline uses (``[analysis] estimator``).
+    workspace : WorkspaceSummary or None
+        The pose sets and the per-pose, share, region and ranking view of each response (studies with
+        ``[[pose_sets]]``; see :mod:`robotol.study.workspace`).
     """
 
     config: StudyConfig
@@ -296,6 +300,7 @@ class StudyResult:
     estimates: tuple[SNEstimate, ...]
     analyses: tuple[StudyAnalysis, ...]
     primary_estimator: str
+    workspace: WorkspaceSummary | None = None
 
     @property
     def responses(self) -> tuple[str, ...]:

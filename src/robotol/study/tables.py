@@ -371,4 +371,8 @@ def result_tables(result: StudyResult) -> tuple[ResultTable, ...]:
         tables.append(improvements_table(analysis))
         tables.append(tightening_table(analysis, len(result.factors)))
     tables.append(evaluations_table(result))
+    # Imported here: the workspace tables build on this module's Column and ResultTable.
+    from robotol.study.workspace_tables import workspace_tables
+
+    tables += workspace_tables(result)
     return tuple(tables)
