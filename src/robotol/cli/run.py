@@ -21,7 +21,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "run",
         help="run a study file and write its report (results.json, CSV, figures, report.md, report.html)",
         description="Run every estimator and the analysis of a study file, and write the report into DIR "
-        "atomically (a failed run leaves no DIR). A progress bar is drawn on stderr when it is a terminal.",
+        "atomically (a failed or interrupted run leaves no DIR). Progress goes to stderr: a bar on a terminal, "
+        "else a line per chunk of work at most every 5 s (a short run prints none). Ctrl-C stops the run cleanly "
+        "(exit 130, no DIR; with --force the old DIR stays as it was).",
     )
     parser.add_argument("study", help="the study file (TOML); robotol init writes a starter")
     parser.add_argument(
@@ -114,8 +116,8 @@ def run_command(arguments: argparse.Namespace) -> int:
     try:
         result = run_study(study, progress=progress)
     finally:
-        if progress is not None:
-            progress.close()
+        # Also on Ctrl-C: the bar's line is ended before the interruption is reported.
+        progress.close()
     write_study_report(result, out, force=arguments.force)
     if arguments.format == "json":
         print_json(result_to_json_data(result))

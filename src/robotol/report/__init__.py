@@ -13,8 +13,8 @@ Figure, png_bytes, study_figures
     Figures as PNG bytes (matplotlib Agg canvas).
 csv_text, markdown_table, html_table, format_cell, csv_cell, format_number
     Tables and number formatting.
-TerminalProgress, progress_for
-    A progress bar on stderr when it is a terminal.
+TerminalProgress, LineProgress, progress_for
+    Progress on stderr: a bar on a terminal, else a line per chunk of work (at most every 5 s).
 """
 
 from robotol.report.document import (
@@ -29,7 +29,7 @@ from robotol.report.document import (
 )
 from robotol.report.figures import Figure, png_bytes, study_figures
 from robotol.report.format import csv_cell, format_cell, format_number
-from robotol.report.progress import TerminalProgress, progress_for
+from robotol.report.progress import LineProgress, TerminalProgress, progress_for
 from robotol.report.study_report import findings, study_document, write_study_report
 from robotol.report.tables import csv_text, html_table, markdown_table
 
@@ -39,6 +39,7 @@ __all__ = [
     "Figure",
     "FigureBlock",
     "Heading",
+    "LineProgress",
     "Paragraph",
     "TableBlock",
     "TerminalProgress",
