@@ -77,3 +77,14 @@ def test_planar3_findings_explain_the_distribution_offset():
         assert remainder < 0.01  # nearly linear here: after the offset, first order and the outer array agree
         line = next(line for line in lines if line.startswith(f"{response.capitalize()}: analytic"))
         assert f"the remainder, at most {remainder:.3f} dB, is nonlinearity." in line
+
+
+def test_workspace_map_example_maps_a_sobol_pose_set():
+    result = _run_example(EXAMPLES / "workspace_map.toml")
+    assert result.robot_name == "puma560"
+    pose_set = result.workspace.pose_sets[0]
+    assert (pose_set.method, pose_set.generated, len(pose_set.names)) == ("sobol", 256, 256)
+    view = result.workspace.response("position")
+    assert 0.0 < view.share_poses < 1.0 and len(view.regions) == 9
+    # The arm is least accurate with the forearm in line with the upper arm (elbow near -90 deg).
+    assert view.regions[view.worst_region].label.endswith("joint 3 -135..-45 deg")
