@@ -121,3 +121,16 @@ def test_workspace_keys_are_checked(tmp_path, capsys):
     path.write_text(PLANAR + JOINT_GRID + "case = 9\n", encoding="utf-8")
     assert main(["validate", str(path)]) == 2
     assert "workspace.case" in capsys.readouterr().err
+
+
+def test_sn_per_pose_figure_labels_at_most_forty_poses(tmp_path, monkeypatch):
+    from robotol.report import figures
+
+    path = tmp_path / "study.toml"
+    path.write_text(PLANAR + '[[pose_sets]]\nmethod = "sobol"\nsamples = 200\n', encoding="utf-8")
+    result = run_study(path)
+    drawn = []
+    monkeypatch.setattr(figures, "png_bytes", lambda figure: drawn.append(figure) or b"")
+    figures.sn_per_pose_figure(result, "position", "analytic")
+    labels = [label.get_text() for label in drawn[0].axes[0].get_xticklabels()]
+    assert 20 <= len(labels) <= 40 and labels[:2] == ["sobol-0001", "sobol-0006"]

@@ -143,8 +143,10 @@ def sn_per_pose_figure(result: StudyResult, response: str, estimator: str) -> Fi
     image = axes.imshow(estimate.sn, aspect="auto", cmap="viridis", interpolation="nearest")
     colour_bar = figure.colorbar(image, ax=axes)
     colour_bar.set_label(f"{response} S/N (dB)")
-    axes.set_xticks(np.arange(poses))
-    axes.set_xticklabels(result.poses.names, rotation=60, ha="right", fontsize="small")
+    # At most about 40 pose labels: a workspace study's thousands of names would overprint (and slow the drawing).
+    pose_step = max(1, math.ceil(poses / 40))
+    axes.set_xticks(np.arange(0, poses, pose_step))
+    axes.set_xticklabels(result.poses.names[::pose_step], rotation=60, ha="right", fontsize="small")
     step = max(1, math.ceil(cases / 32))
     axes.set_yticks(np.arange(0, cases, step))
     axes.set_yticklabels([str(case + 1) for case in range(0, cases, step)], fontsize="small")
