@@ -121,6 +121,10 @@ def test_workspace_keys_are_checked(tmp_path, capsys):
     path.write_text(PLANAR + JOINT_GRID + "case = 9\n", encoding="utf-8")
     assert main(["validate", str(path)]) == 2
     assert "workspace.case" in capsys.readouterr().err
+    without_sets = "[[poses]]\njoints_deg = [0, 0]\n[workspace]\nsn_threshold_db = 30\n"
+    path.write_text(PLANAR + without_sets, encoding="utf-8")
+    assert main(["validate", str(path)]) == 2
+    assert "summarises the poses of [[pose_sets]], and the study has none" in capsys.readouterr().err
 
 
 def test_sn_per_pose_figure_labels_at_most_forty_poses(tmp_path, monkeypatch):

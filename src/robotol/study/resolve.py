@@ -570,6 +570,8 @@ def _workspace(study: StudyFile, robot: Robot, inner: InnerDesign) -> int | None
     section = study.config.workspace
     if section is None:
         return None
+    if not study.config.pose_sets:
+        raise study.error(("workspace",), "summarises the poses of [[pose_sets]], and the study has none")
     if section.map_joints is not None:
         for position, joint in enumerate(section.map_joints):
             if joint > robot.n_joints:
