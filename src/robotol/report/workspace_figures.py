@@ -13,6 +13,7 @@ from matplotlib.figure import Figure as MatplotlibFigure
 from robotol.report.figures import Figure, png_bytes
 from robotol.study.result import StudyResult
 from robotol.study.workspace import WorkspaceResponse
+from robotol.study.workspace_tables import case_text
 
 MAX_HEAT_MAP_CELLS = 24
 """Most cells per axis of the joint-space heat map of a sample (about two poses a cell; a grid keeps its points)."""
@@ -22,10 +23,6 @@ _COLOUR_MAP = "viridis"
 def _rows(result: StudyResult, view: WorkspaceResponse) -> np.ndarray:
     index = {name: position for position, name in enumerate(result.poses.names)}
     return np.array([index[name] for name in view.pose_names], dtype=int)
-
-
-def _case_text(view: WorkspaceResponse) -> str:
-    return f"case {view.case + 1}, {view.estimator}"
 
 
 def tool_position_map(result: StudyResult, view: WorkspaceResponse) -> Figure:
@@ -61,7 +58,7 @@ def tool_position_map(result: StudyResult, view: WorkspaceResponse) -> Figure:
         axes.grid(True, alpha=0.3)
     colour_bar = figure.colorbar(image, ax=list(axes_pair))
     colour_bar.set_label(f"{view.response} S/N (dB)")
-    title = f"{view.response.capitalize()} S/N at the tool positions, top and side views ({_case_text(view)})"
+    title = f"{view.response.capitalize()} S/N at the tool positions, top and side views ({case_text(view)})"
     figure.suptitle(title, fontsize="medium")
     return Figure(f"workspace_positions_{view.response}", title, png_bytes(figure))
 
@@ -99,7 +96,7 @@ def joint_heat_map(result: StudyResult, view: WorkspaceResponse) -> Figure | Non
     axes.set_ylabel(f"{pose_set.axis_names[second]} ({pose_set.axis_units[second]})")
     title = (
         f"{view.response.capitalize()} S/N over {pose_set.axis_names[first]} and {pose_set.axis_names[second]}, "
-        f"pose set {pose_set.prefix} ({_case_text(view)})"
+        f"pose set {pose_set.prefix} ({case_text(view)})"
     )
     axes.set_title(title, fontsize="small")
     figure.tight_layout()
@@ -118,7 +115,7 @@ def sn_histogram(view: WorkspaceResponse) -> Figure:
     axes.set_xlabel(f"{view.response} S/N (dB)")
     axes.set_ylabel("poses")
     axes.grid(True, alpha=0.3)
-    title = f"Per-pose {view.response} S/N over {view.sn.size} generated poses ({_case_text(view)})"
+    title = f"Per-pose {view.response} S/N over {view.sn.size} generated poses ({case_text(view)})"
     axes.set_title(title, fontsize="medium")
     figure.tight_layout()
     return Figure(f"workspace_histogram_{view.response}", title, png_bytes(figure))

@@ -2,7 +2,7 @@
 
 ``workspace_poses_<response>`` is also the data of the workspace maps (the report writes it as CSV beside them).
 
-Public names: ``workspace_poses_table``, ``workspace_regions_table``, ``workspace_rankings_table``,
+Public names: ``case_text(view)``, ``workspace_poses_table``, ``workspace_regions_table``, ``workspace_rankings_table``,
 ``unreachable_table``, ``workspace_tables(result) -> tuple[ResultTable, ...]``.
 """
 
@@ -13,7 +13,8 @@ from robotol.study.tables import Column, ResultTable
 from robotol.study.workspace import WorkspaceResponse
 
 
-def _case_text(view: WorkspaceResponse) -> str:
+def case_text(view: WorkspaceResponse) -> str:
+    """Which per-pose values a workspace title shows: ``"case 8, montecarlo"``."""
     return f"case {view.case + 1}, {view.estimator}"
 
 
@@ -50,7 +51,7 @@ def workspace_poses_table(result: StudyResult, view: WorkspaceResponse) -> Resul
         )
     return ResultTable(
         f"workspace_poses_{view.response}",
-        f"{view.response.capitalize()} S/N over the workspace ({_case_text(view)})",
+        f"{view.response.capitalize()} S/N over the workspace ({case_text(view)})",
         columns,
         tuple(rows),
         note="x, y, z: the nominal tool position. The data of the workspace maps.",
@@ -82,7 +83,7 @@ def workspace_regions_table(view: WorkspaceResponse) -> ResultTable:
     )
     return ResultTable(
         f"workspace_regions_{view.response}",
-        f"{view.response.capitalize()} S/N by workspace region ({_case_text(view)})",
+        f"{view.response.capitalize()} S/N by workspace region ({case_text(view)})",
         columns,
         rows,
         note="Factors by effect: the response table's S/N range of each factor over the cases, on the mean S/N of "
