@@ -1,5 +1,7 @@
 """Pose sets ([[pose_sets]]): generation, stable names, unreachable points, bad sets, and equality with [[poses]]."""
 
+import json
+
 import numpy as np
 import pytest
 
@@ -94,6 +96,36 @@ box_high = [14, 14, 0]
     assert "cannot reach" in pose_set.unreachable_reasons[1]
     assert resolved.poses.names[0] == "box-0002" and len(resolved.poses.names) == 7
     assert np.allclose(resolved.poses.position[:, :2], pose_set.coordinates[:, :2], atol=1e-5)
+
+
+def test_validate_lists_the_unreachable_points(tmp_path, capsys):
+    body = """\
+[[pose_sets]]
+name = "box"
+space = "cartesian"
+method = "grid"
+points = [3, 3, 1]
+box_low = [0, 0, 0]
+box_high = [14, 14, 0]
+"""
+    path = _write(tmp_path, body)
+    assert main(["validate", str(path)]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    expected = "  pose set 'box': cartesian grid, 9 points, 7 poses, 2 unreachable left out (box-0001, box-0009)"
+    assert lines[1] == expected
+    assert main(["validate", str(path), "--format", "json"]) == 0
+    summary = json.loads(capsys.readouterr().out)
+    assert summary["unreachable_points"] == 2
+    assert summary["pose_sets"] == [
+        {
+            "name": "box",
+            "space": "cartesian",
+            "method": "grid",
+            "points": 9,
+            "poses": 7,
+            "unreachable": ["box-0001", "box-0009"],
+        }
+    ]
 
 
 def test_csv_pose_set(tmp_path):

@@ -46,6 +46,17 @@ def validate_command(arguments: argparse.Namespace) -> int:
         "estimated_seconds": plan.seconds,
         "estimate_basis": plan.basis,
         "unreachable_points": sum(len(pose_set.unreachable_names) for pose_set in resolved.pose_sets),
+        "pose_sets": [
+            {
+                "name": pose_set.prefix,
+                "space": pose_set.space,
+                "method": pose_set.method,
+                "points": pose_set.generated,
+                "poses": pose_set.count,
+                "unreachable": list(pose_set.unreachable_names),
+            }
+            for pose_set in resolved.pose_sets
+        ],
     }
     if arguments.format == "json":
         print_json(summary)
