@@ -106,3 +106,14 @@ def test_puma_example_reports_its_yield():
     assert spec.limit == 0.4 and spec.unit == "mm" and len(spec.poses) == len(result.poses.names)
     assert all(0.0 <= case.yield_low <= case.yield_fraction <= case.yield_high <= 1.0 for case in spec.cases)
     assert any("% of robots within 0.4 mm at every pose" in line for line in findings(result))
+
+
+def test_workspace_map_example_maps_a_sobol_pose_set():
+    result = _run_example(EXAMPLES / "workspace_map.toml")
+    assert result.robot_name == "puma560"
+    pose_set = result.workspace.pose_sets[0]
+    assert (pose_set.method, pose_set.generated, len(pose_set.names)) == ("sobol", 256, 256)
+    view = result.workspace.response("position")
+    assert 0.0 < view.share_poses < 1.0 and len(view.regions) == 9
+    # The arm is least accurate with the forearm in line with the upper arm (elbow near -90 deg).
+    assert view.regions[view.worst_region].label.endswith("joint 3 -135..-45 deg")

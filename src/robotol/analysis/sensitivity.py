@@ -23,7 +23,6 @@ Public names: ``SobolIndices``, ``sobol_indices``, ``RankAgreement``, ``rank_agr
 
 from __future__ import annotations
 
-import inspect
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -31,6 +30,7 @@ import numpy as np
 
 from robotol.analysis.response import descending_ranks
 from robotol.analysis.roundoff import snap_ties
+from robotol.compat import generator_keyword
 from robotol.design.experiment import scaled_deviations
 from robotol.design.factors import parameter_flat_indices
 from robotol.errors import RobotolError, UnknownNameError
@@ -104,13 +104,6 @@ def _readonly(array: np.ndarray) -> np.ndarray:
     return result
 
 
-def _generator_keyword(function) -> str:
-    """The keyword a scipy function takes its random generator by: ``rng`` (scipy >= 1.15) or ``random_state``."""
-    # The oldest supported scipy (1.11) knows only `random_state`; both use a Generator as given, so the numbers are
-    # the same whichever keyword the installed scipy has.
-    return "rng" if "rng" in inspect.signature(function).parameters else "random_state"
-
-
 def sobol_indices(
     robot,
     poses: NominalPoses,
@@ -175,7 +168,7 @@ def sobol_indices(
     else:
         from scipy import stats  # imported here: scipy.stats alone takes about 0.35 s to import
 
-        generator = {_generator_keyword(stats.sobol_indices): np.random.default_rng(seed)}
+        generator = {generator_keyword(stats.sobol_indices): np.random.default_rng(seed)}
         outcome = stats.sobol_indices(func=error_of, n=int(samples), dists=dists, **generator)
         first = np.asarray(outcome.first_order, dtype=float).reshape(poses.count, len(names))
         total = np.asarray(outcome.total_order, dtype=float).reshape(poses.count, len(names))

@@ -34,6 +34,7 @@ from robotol.kinematics.metrics import rotation_from_rpy, rpy_angles
 from robotol.study.checks import AUTO, FULL_FACTORIAL, RESPONSES_OF_MEASURE, factor_names, parameter_kind
 from robotol.study.iso9283_section import check_iso9283
 from robotol.study.loader import StudyFile
+from robotol.study.pose_sets import ResolvedPoseSet, resolve_pose_sets
 from robotol.study.problems import format_value
 from robotol.study.rpy_check import rpy_inflation_of_poses
 from robotol.study.schema import AnalysisSection
@@ -107,6 +108,10 @@ class ResolvedStudy:
         (:func:`robotol.study.rpy_check.rpy_inflation_of_poses`); None otherwise.
     spec_limits : tuple of ResponseLimit
         The ``[spec]`` limits, one per response with a limit (:mod:`robotol.study.spec`); empty without one.
+    pose_sets : tuple of ResolvedPoseSet
+        The ``[[pose_sets]]``, generated; their poses follow the ``[[poses]]`` in ``poses``, set by set.
+    workspace_case : int or None
+        0-based case of ``[workspace] case`` (``None``: each response's reference case).
     """
 
     study: StudyFile
@@ -125,6 +130,8 @@ class ResolvedStudy:
     inner_placement: Placement | None = None
     rpy_inflation: np.ndarray | None = None
     spec_limits: tuple[ResponseLimit, ...] = ()
+    pose_sets: tuple[ResolvedPoseSet, ...] = ()
+    workspace_case: int | None = None
 
     @property
     def factor_names(self) -> tuple[str, ...]:
@@ -157,7 +164,7 @@ def resolve_study(study: StudyFile) -> ResolvedStudy:
     """Build and check everything the pipeline needs; raises a located :class:`StudyFileError` on any problem."""
     config = study.config
     robot = _robot(study)
-    poses, sources = _poses(study, robot)
+    poses, sources, pose_sets = _poses(study, robot)
     factors = _factors(study, robot)
     inner = _inner(study, factors)
     noise = _noise(study, len(factors))
@@ -170,6 +177,7 @@ def resolve_study(study: StudyFile) -> ResolvedStudy:
     _check_optimize(study, factors)
     check_iso9283(study, robot, factors)
     spec_limits = resolve_spec(study, robot, poses, responses, estimators)
+    workspace_case = _workspace(study, robot, inner)
     return ResolvedStudy(
         study=study,
         robot=robot,
@@ -191,6 +199,8 @@ def resolve_study(study: StudyFile) -> ResolvedStudy:
             else None
         ),
         spec_limits=spec_limits,
+        pose_sets=pose_sets,
+        workspace_case=workspace_case,
     )
 
 
@@ -280,7 +290,7 @@ def _check_joint_limits(
     )
 
 
-def _poses(study: StudyFile, robot: Robot) -> tuple[NominalPoses, tuple[str, ...]]:
+def _poses(study: StudyFile, robot: Robot) -> tuple[NominalPoses, tuple[str, ...], tuple[ResolvedPoseSet, ...]]:
     joints = []
     sources = []
     names = []
@@ -309,11 +319,18 @@ def _poses(study: StudyFile, robot: Robot) -> tuple[NominalPoses, tuple[str, ...
             raise study.error((*path, "position"), f"target ({what}) of pose {name!r}: {error}") from None
         joints.append(np.asarray(solution, dtype=float))
         sources.append("target")
+    pose_sets = resolve_pose_sets(study, robot, tuple(names))
+    for pose_set in pose_sets:
+        joints.extend(pose_set.joints)
+        names.extend(pose_set.names)
+        sources.extend(["joints" if pose_set.space == "joint" else "target"] * pose_set.count)
+    if not joints:
+        raise study.error(("poses",), "the study has no poses: give [[poses]] entries, [[pose_sets]], or both")
     try:
         poses = joint_poses(robot, np.stack(joints), names=names)
     except RobotolError as error:
         raise study.error(("poses",), str(error)) from None
-    return poses, tuple(sources)
+    return poses, tuple(sources), pose_sets
 
 
 def _check_length_tolerances(
@@ -614,6 +631,27 @@ def _check_fits(
                 "[analysis] interactions do not change the design: list it in design.inner.interactions, "
                 "whose columns are kept free of the main effects",
             ) from None
+
+
+def _workspace(study: StudyFile, robot: Robot, inner: InnerDesign) -> int | None:
+    """The 0-based ``[workspace] case`` (``None`` when not given); the map joints must be joints of the robot."""
+    section = study.config.workspace
+    if section is None:
+        return None
+    if not study.config.pose_sets:
+        raise study.error(("workspace",), "summarises the poses of [[pose_sets]], and the study has none")
+    if section.map_joints is not None:
+        for position, joint in enumerate(section.map_joints):
+            if joint > robot.n_joints:
+                raise study.error(
+                    ("workspace", "map_joints", position),
+                    f"got {joint}; robot {robot.name!r} has joints 1..{robot.n_joints}",
+                )
+        if section.map_joints[0] == section.map_joints[1]:
+            raise study.error(("workspace", "map_joints"), "give two different joints")
+    if section.case is None:
+        return None
+    return _reference_case(study, inner, ("workspace", "case"), section.case)
 
 
 def _check_optimize(study: StudyFile, factors: tuple[ToleranceFactor, ...]) -> None:

@@ -32,6 +32,7 @@ from robotol.evaluate.sn import sn_from_mean_square
 from robotol.study.schema import StudyConfig
 from robotol.study.spec_result import SpecResult
 from robotol.study.tightening import DirectTighteningChoice, TighteningBasis
+from robotol.study.workspace import WorkspaceSummary
 
 RESULT_FORMAT = "robotol-study-result/1"
 AGGREGATES = ("mean", "worst", "pooled")
@@ -288,6 +289,9 @@ class StudyResult:
     spec : SpecResult or None
         The cases' yield against ``[spec]`` (``None`` without one); results.json holds it in its own form
         (:meth:`SpecResult.to_json_data`).
+    workspace : WorkspaceSummary or None
+        The pose sets and the per-pose, share, region and ranking view of each response (studies with
+        ``[[pose_sets]]``; see :mod:`robotol.study.workspace`).
     """
 
     config: StudyConfig
@@ -305,6 +309,7 @@ class StudyResult:
     analyses: tuple[StudyAnalysis, ...]
     primary_estimator: str
     spec: SpecResult | None = None
+    workspace: WorkspaceSummary | None = None
 
     @property
     def responses(self) -> tuple[str, ...]:

@@ -448,4 +448,8 @@ def result_tables(result: StudyResult) -> tuple[ResultTable, ...]:
     if result.spec is not None:
         tables += [spec_table(result, spec.response) for spec in result.spec.responses]
     tables.append(evaluations_table(result))
+    # Imported here: the workspace tables build on this module's Column and ResultTable.
+    from robotol.study.workspace_tables import workspace_tables
+
+    tables += workspace_tables(result)
     return tuple(tables)
