@@ -13,8 +13,11 @@ def test_deviation_sets_put_plus_minus_tolerance_on_the_factors_only():
     factors = [tolerance_factor("a1", [0.015, 0.03]), tolerance_factor("theta2", [0.15, 0.3])]
     inner = full_factorial_design(factors)
     experiment = crossed_experiment(robot, inner, noise_plan(2, array="L4", columns=[0, 1]))
-    deviations = experiment.deviation_sets()
-    assert deviations.shape == (4, 4, 2, 4) and experiment.runs == 16 and experiment.outer_runs == 4
+    # The flat parameter vector: the (2, 4) DH table, then the twelve base and tool parameters.
+    flat = experiment.deviation_sets()
+    assert flat.shape == (4, 4, 2 * 4 + 12) and np.all(flat[..., 8:] == 0.0)
+    deviations = flat[..., :8].reshape(4, 4, 2, 4)
+    assert experiment.runs == 16 and experiment.outer_runs == 4
     # Case 4 (both loose), run 1 (both at nominal - tol): a1 -= 0.03, theta2 -= 0.3 deg, all else zero.
     expected = np.zeros((2, 4))
     expected[0, 2] = -0.03
@@ -24,7 +27,7 @@ def test_deviation_sets_put_plus_minus_tolerance_on_the_factors_only():
     mask[0, 2] = mask[1, 0] = False
     assert np.all(deviations[..., mask] == 0.0)
     np.testing.assert_allclose(np.abs(deviations[:, :, 0, 2]), inner.tolerances[:, [0]] * np.ones((1, 4)))
-    np.testing.assert_array_equal(experiment.deviation_sets(slice(1, 2)), deviations[1:2])
+    np.testing.assert_array_equal(experiment.deviation_sets(slice(1, 2)), flat[1:2])
 
 
 def test_automatic_noise_and_mismatches():

@@ -9,9 +9,9 @@ STEP = 1e-6
 
 
 def finite_differences(robot, joints):
-    n = robot.n_joints
     nominal = forward_kinematics(robot, joints)
-    steps = np.eye(4 * n).reshape(4 * n, n, 4) * STEP
+    # The flat parameter vector: the table, then the base and tool frame parameters.
+    steps = np.eye(robot.parameter_count) * STEP
     plus = forward_kinematics(robot, joints, steps)
     minus = forward_kinematics(robot, joints, -steps)
     position = ((plus.position - minus.position) / (2 * STEP)).T
@@ -40,7 +40,7 @@ def test_jacobian_matches_finite_differences(robot):
     joints = np.random.default_rng(2).uniform(-1.2, 1.2, size=robot.n_joints)
     jacobian = parameter_jacobian(robot, joints)
     position, rotation, rpy = finite_differences(robot, joints)
-    scale = 1.0 + np.abs(robot.dh[:, 1:3]).sum()
+    scale = 1.0 + np.abs(robot.lengths).sum()
     np.testing.assert_allclose(jacobian.position, position, atol=1e-8 * scale)
     np.testing.assert_allclose(jacobian.rotation, rotation, atol=1e-8)
     np.testing.assert_allclose(jacobian.rpy, rpy, atol=1e-7)
@@ -58,8 +58,8 @@ def test_jacobian_is_batched():
     robot = load_robot("puma560")
     joints = np.random.default_rng(3).uniform(-1, 1, size=(2, 3, 6))
     batched = parameter_jacobian(robot, joints)
-    assert batched.position.shape == (2, 3, 3, 24)
-    assert batched.rpy.shape == (2, 3, 3, 24)
+    assert batched.position.shape == (2, 3, 3, 24 + 12)
+    assert batched.rpy.shape == (2, 3, 3, 24 + 12)
     single = parameter_jacobian(robot, joints[1, 2])
     np.testing.assert_allclose(batched.position[1, 2], single.position, atol=1e-15)
     np.testing.assert_allclose(batched.rotation[1, 2], single.rotation, atol=1e-15)

@@ -22,7 +22,12 @@ def _two_link(**changes):
 def test_parameter_names_follow_dh_reshape_order():
     robot = load_robot("rhino")
     names = robot.parameter_names()
-    assert len(names) == robot.dh.size == 20
+    # The table row by row, then the twelve base and tool frame parameters.
+    assert len(names) == robot.parameter_count == robot.dh.size + 12 == 32
+    assert names[20:] == (
+        "base.x", "base.y", "base.z", "base.roll_deg", "base.pitch_deg", "base.yaw_deg",
+        "tool.x", "tool.y", "tool.z", "tool.roll_deg", "tool.pitch_deg", "tool.yaw_deg",
+    )  # fmt: skip
     assert names[:8] == ("theta1", "d1", "a1", "alpha1", "theta2", "d2", "a2", "alpha2")
     assert names[4 * 3 + 2] == "a4"
     assert robot.dh.reshape(-1)[names.index("a4")] == 9.375

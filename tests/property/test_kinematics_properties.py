@@ -75,12 +75,13 @@ def test_jacobian_predicts_small_deviations(case, size):
     nominal = forward_kinematics(robot, joints)
     moved = forward_kinematics(robot, joints, delta)
     jacobian = parameter_jacobian(robot, joints)
-    predicted = jacobian.position @ delta.reshape(-1)
+    table = robot.dh.size  # the deviations cover the table columns, not the frame parameters
+    predicted = jacobian.position[:, :table] @ delta.reshape(-1)
     scale = 1.0 + np.abs(robot.dh[:, 1:3]).sum() + np.abs(joints).sum()
     # First order: the remainder is O(size^2).
     np.testing.assert_allclose(moved.position - nominal.position, predicted, atol=50 * scale * size**2 + 1e-13)
     angle = rotation_angle(nominal.rotation, moved.rotation)
-    assert abs(angle - np.linalg.norm(jacobian.rotation @ delta.reshape(-1))) <= 50 * size**2 + 1e-13
+    assert abs(angle - np.linalg.norm(jacobian.rotation[:, :table] @ delta.reshape(-1))) <= 50 * size**2 + 1e-13
 
 
 @SETTINGS

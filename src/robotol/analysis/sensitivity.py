@@ -152,7 +152,7 @@ def sobol_indices(
         chunk = max(1, _CHUNK_EVALUATIONS // poses.count)
         for start in range(0, columns, chunk):
             block = deviation_matrix[:, start : start + chunk].T  # (m, F)
-            deviations = scaled_deviations(robot, indices, block, unit_multipliers)  # (m, n, 4)
+            deviations = scaled_deviations(robot, indices, block, unit_multipliers)  # (m, N)
             batch = forward_kinematics(robot, poses.joints, deviations[:, np.newaxis])
             result[:, start : start + chunk] = response_errors(poses, batch, response, metric or "rpy").T
         return result

@@ -1,17 +1,18 @@
 """The crossed inner x outer experiment: one perturbed DH parameter set per (case, outer run).
 
 Case c (a row of the inner design) and outer run r (a row of the noise plan) give the deviation set
-``deviations[c, r]`` of shape (n, 4): the toleranced parameters are moved by ``multiplier[r, f] *
-tolerance[c, f]``, every other parameter stays nominal. The deviations are added to the robot's DH table by
+``deviations[c, r]`` of shape (N,) (the flat parameter vector): the toleranced parameters are moved by
+``multiplier[r, f] * tolerance[c, f]``, every other parameter stays nominal. The deviations are added to the robot's
+parameters by
 ``forward_kinematics(robot, joints, deviations)``.
 
 Public names
 ------------
 ``CrossedExperiment`` (frozen): ``robot``, ``cases`` (InnerDesign or ToleranceCases), ``noise`` (NoisePlan),
 ``parameter_indices`` (F,); properties ``case_count``, ``outer_runs``, ``runs`` (= cases x outer runs);
-method ``deviation_sets(case_slice=slice(None)) -> ndarray (cases, outer runs, n, 4)``.
+method ``deviation_sets(case_slice=slice(None)) -> ndarray (cases, outer runs, N)``.
 ``crossed_experiment(robot, cases, noise=None) -> CrossedExperiment`` (``noise=None``: automatic two-level plan);
-``scaled_deviations(robot, parameter_indices, tolerances, multipliers) -> ndarray (..., n, 4)``.
+``scaled_deviations(robot, parameter_indices, tolerances, multipliers) -> ndarray (..., N)``.
 """
 
 from __future__ import annotations
@@ -35,7 +36,7 @@ def scaled_deviations(
     ----------
     robot : Robot
     parameter_indices : ndarray (F,)
-        Indices into ``robot.dh.reshape(-1)`` of the toleranced parameters.
+        Indices into the flat vector of ``robot.parameter_names()`` of the toleranced parameters.
     tolerances : ndarray (..., F)
         Tolerances, internal units.
     multipliers : ndarray (..., F)
@@ -44,13 +45,14 @@ def scaled_deviations(
 
     Returns
     -------
-    ndarray (..., n, 4)
-        Zero except the toleranced parameters, which hold ``multipliers * tolerances``.
+    ndarray (..., N)
+        The flat deviation vector (N = ``robot.parameter_count``, as ``forward_kinematics`` takes it): zero except
+        the toleranced parameters, which hold ``multipliers * tolerances``.
     """
     scaled = np.multiply(multipliers, tolerances)
-    flat = np.zeros((*scaled.shape[:-1], 4 * robot.n_joints))
+    flat = np.zeros((*scaled.shape[:-1], robot.parameter_count))
     flat[..., parameter_indices] = scaled
-    return flat.reshape(*scaled.shape[:-1], robot.n_joints, 4)
+    return flat
 
 
 @dataclass(frozen=True)
@@ -89,7 +91,7 @@ class CrossedExperiment:
         return self.case_count * self.outer_runs
 
     def deviation_sets(self, case_slice: slice = slice(None)) -> np.ndarray:
-        """Deviation sets (cases, outer runs, n, 4) of the cases in ``case_slice`` (all by default)."""
+        """Deviation sets (cases, outer runs, N) of the cases in ``case_slice`` (all by default)."""
         tolerances = np.asarray(self.cases.tolerances)[case_slice]
         return scaled_deviations(
             self.robot, self.parameter_indices, tolerances[:, np.newaxis, :], self.noise.multipliers[np.newaxis]

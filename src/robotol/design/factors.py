@@ -1,18 +1,21 @@
 """Tolerance factors: which kinematic parameter is toleranced, and its candidate tolerances.
 
-A tolerance factor is one Denavit-Hartenberg parameter of one link -- ``theta<i>`` (joint value or zero offset),
-``d<i>``, ``a<i>`` or ``alpha<i>``, with the 1-based link index of the paper's notation -- together with its
-candidate tolerances (two or more levels, e.g. tight and loose). Parameters that are not factors stay nominal.
+A tolerance factor is one kinematic parameter -- a Denavit-Hartenberg parameter of one link, ``theta<i>`` (joint
+value or zero offset), ``d<i>``, ``a<i>`` or ``alpha<i>`` with the 1-based link index of the paper's notation; a
+URDF joint's placement, ``<joint>.x``, ``.y``, ``.z``, ``.roll_deg``, ``.pitch_deg``, ``.yaw_deg``, its zero
+``.offset_deg`` (``.offset`` for a prismatic joint) or axis tilt ``.axis_a_deg``, ``.axis_b_deg``; or a frame
+parameter ``base.*`` / ``tool.*`` (x, y, z, roll_deg, pitch_deg, yaw_deg) -- together with its candidate
+tolerances (two or more levels, e.g. tight and loose). Parameters that are not factors stay nominal.
 
-Units: the dataclass stores tolerances internally in radians (``theta``, ``alpha``) or the robot's length unit
-(``d``, ``a``); :func:`tolerance_factor` takes them in user units (degrees for angles, the length unit for
-lengths), as study files and the CLI do.
+Units: the dataclass stores tolerances internally in radians (angles: ``theta``, ``alpha``, names ending in
+``_deg``) or the robot's length unit; :func:`tolerance_factor` takes them in user units (degrees for angles, the
+length unit for lengths), as study files and the CLI do.
 
 Public names
 ------------
 ``ToleranceFactor`` (frozen): ``parameter``, ``tolerances`` (internal units, level 0 first), ``name``;
 properties ``kind``, ``link`` (0-based), ``is_angle``, ``levels``, ``user_tolerances``; method
-``flat_index(robot)`` (index into ``robot.dh.reshape(-1)``).
+``flat_index(robot)`` (index into the flat vector of ``robot.parameter_names()``).
 
 ``ToleranceCases`` (frozen): ``parameters`` (F names) and ``tolerances`` (cases, F) internal units; the object
 every estimator in :mod:`robotol.evaluate` takes (an :class:`robotol.design.inner.InnerDesign` is one too).
@@ -31,26 +34,40 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from robotol.errors import DesignError, UnknownNameError
-from robotol.kinematics import PARAMETER_KINDS
+from robotol.kinematics import PARAMETER_KINDS as PARAMETER_KINDS
+from robotol.kinematics.robot import FRAMES, parameter_is_angle
 
 ANGLE_KINDS: frozenset[str] = frozenset({"theta", "alpha"})
 _PARAMETER_PATTERN = re.compile(r"^(theta|alpha|d|a)([1-9][0-9]*)$")
+FRAME_LABELS = ("x", "y", "z", "roll_deg", "pitch_deg", "yaw_deg")
+"""What follows ``base.`` or ``tool.`` in a frame parameter's name."""
+JOINT_LABELS = (*FRAME_LABELS, "offset_deg", "offset", "axis_a_deg", "axis_b_deg")
+"""What follows ``<joint>.`` in a URDF joint parameter's name."""
+_VALID = (
+    "theta<i>, d<i>, a<i>, alpha<i> with link i = 1, 2, ...; <joint>.<x|y|z|roll_deg|pitch_deg|yaw_deg|offset_deg|"
+    "offset|axis_a_deg|axis_b_deg> for a URDF joint; base.<x|y|z|roll_deg|pitch_deg|yaw_deg>, tool.<...>"
+)
 
 
 def parse_parameter(name: str) -> tuple[str, int]:
-    """Split a parameter name such as ``"theta2"`` into its kind and 0-based link index (``("theta", 1)``).
+    """Split a parameter name into its kind and 0-based link index: ``"theta2"`` gives ``("theta", 1)``.
+
+    A dotted name (a URDF joint's or a frame's parameter) gives its label and -1: ``"elbow.yaw_deg"`` gives
+    ``("yaw_deg", -1)``; which joints exist is checked against a robot by :func:`parameter_flat_indices`.
 
     Raises
     ------
     UnknownNameError
-        If the name is not ``theta<i>``, ``d<i>``, ``a<i>`` or ``alpha<i>`` with ``i >= 1``.
+        If the name has none of the forms above.
     """
-    match = _PARAMETER_PATTERN.match(name.strip()) if isinstance(name, str) else None
-    if match is None:
-        raise UnknownNameError(
-            f"unknown kinematic parameter {name!r}; valid: theta<i>, d<i>, a<i>, alpha<i> with link i = 1, 2, ..."
-        )
-    return match.group(1), int(match.group(2)) - 1
+    text = name.strip() if isinstance(name, str) else ""
+    match = _PARAMETER_PATTERN.match(text)
+    if match is not None:
+        return match.group(1), int(match.group(2)) - 1
+    owner, _, label = text.rpartition(".")
+    if owner.strip() and label in (FRAME_LABELS if owner in FRAMES else JOINT_LABELS):
+        return label, -1
+    raise UnknownNameError(f"unknown kinematic parameter {name!r}; valid: {_VALID}")
 
 
 def _check_robot_link(name: str, link: int, robot) -> None:
@@ -79,7 +96,7 @@ class ToleranceFactor:
     Attributes
     ----------
     parameter : str
-        ``theta<i>``, ``d<i>``, ``a<i>`` or ``alpha<i>`` (1-based link ``i``).
+        A name of :func:`parse_parameter`'s forms (``theta2``, ``elbow_joint.yaw_deg``, ``tool.z``).
     tolerances : tuple of float
         Candidate tolerances in internal units (radians for angles, the robot's length unit for lengths), one per
         level, level 0 first (the paper: tight first). At least two levels.
@@ -103,18 +120,18 @@ class ToleranceFactor:
 
     @property
     def kind(self) -> str:
-        """``"theta"``, ``"d"``, ``"a"`` or ``"alpha"``."""
+        """``"theta"``, ``"d"``, ``"a"``, ``"alpha"``, or the label after the dot (``"yaw_deg"``)."""
         return parse_parameter(self.parameter)[0]
 
     @property
     def link(self) -> int:
-        """0-based link index."""
+        """0-based DH link index (-1 for a URDF joint's or a frame's parameter)."""
         return parse_parameter(self.parameter)[1]
 
     @property
     def is_angle(self) -> bool:
-        """True for ``theta`` and ``alpha`` (tolerances in radians internally, degrees in user units)."""
-        return self.kind in ANGLE_KINDS
+        """True for angles (tolerances in radians internally, degrees in user units)."""
+        return parameter_is_angle(self.parameter)
 
     @property
     def levels(self) -> int:
@@ -129,15 +146,13 @@ class ToleranceFactor:
         return self.tolerances
 
     def flat_index(self, robot) -> int:
-        """Index of this parameter in ``robot.dh.reshape(-1)`` (order theta, d, a, alpha per link)."""
-        kind, link = parse_parameter(self.parameter)
-        _check_robot_link(self.parameter, link, robot)
-        return 4 * link + PARAMETER_KINDS.index(kind)
+        """Index of this parameter in the flat vector of ``robot.parameter_names()``."""
+        return int(parameter_flat_indices(robot, [self.parameter])[0])
 
 
 def _to_internal(parameter: str, values: np.ndarray) -> np.ndarray:
-    kind, _ = parse_parameter(parameter)
-    return np.radians(values) if kind in ANGLE_KINDS else values
+    parse_parameter(parameter)
+    return np.radians(values) if parameter_is_angle(parameter.strip()) else values
 
 
 def tolerance_factor(parameter: str, tolerances: Sequence[float], *, name: str | None = None) -> ToleranceFactor:
@@ -217,16 +232,34 @@ def tolerance_cases(
 
 
 def parameter_flat_indices(robot, parameters: Sequence[str]) -> np.ndarray:
-    """Indices (F,) of ``parameters`` in ``robot.dh.reshape(-1)`` (row-major: theta, d, a, alpha per link).
+    """Indices (F,) of ``parameters`` in the flat vector of ``robot.parameter_names()`` (the table row by row,
+    then ``base.*`` and ``tool.*``).
 
     Raises
     ------
     UnknownNameError
-        If a name is malformed or names a link the robot does not have.
+        If a name is malformed, names a link or joint the robot does not have, or is of the other description (a
+        DH name for a URDF robot, a URDF joint's for a DH robot).
     """
+    names = robot.parameter_names()
+    positions = {name: index for index, name in enumerate(names)}
     indices = []
     for name in parameters:
         kind, link = parse_parameter(name)
-        _check_robot_link(name, link, robot)
-        indices.append(4 * link + PARAMETER_KINDS.index(kind))
+        text = name.strip()
+        if text in positions:
+            indices.append(positions[text])
+            continue
+        if link >= 0 and robot.convention != "urdf":
+            _check_robot_link(name, link, robot)
+        if robot.convention == "urdf":
+            joints = ", ".join(robot.joint_names)
+            raise UnknownNameError(
+                f"parameter {name!r} is not one of robot {robot.name!r}'s: <joint>.{kind if link < 0 else 'x'} "
+                f"with joint one of {joints}, or base.* / tool.*"
+            )
+        raise UnknownNameError(
+            f"parameter {name!r} is not one of robot {robot.name!r}'s: a DH robot has theta<i>, d<i>, a<i>, "
+            f"alpha<i> (i = 1..{robot.n_joints}) and base.* / tool.*"
+        )
     return np.asarray(indices, dtype=np.intp)

@@ -16,7 +16,8 @@ DEFAULT_MEMORY_BYTES = 64 * 2**20
 def bytes_per_evaluation(n_joints: int) -> int:
     """Rough working memory of one forward-kinematics evaluation and its error (bytes).
 
-    The deviations and link parameters (2 x 4n floats), the frame columns and their temporaries (about 48
+    The deviations and link parameters (about 2 x 4n floats; a URDF chain has 9 per joint), the frame columns
+    and their temporaries (about 48
     floats per link step, a few alive at once), the output pose (12) and the metric's temporaries (about 24).
     """
     return 8 * (8 * n_joints + 4 * 48 + 12 + 24)
@@ -32,6 +33,6 @@ def check_memory(memory_bytes: int) -> int:
 def evaluate_deviations(
     robot, poses: NominalPoses, deviations: np.ndarray, response: str, orientation_metric: str
 ) -> np.ndarray:
-    """Errors (..., P) of the deviation sets (..., n, 4), each at every nominal pose, in one batched call."""
-    pose_batch = forward_kinematics(robot, poses.joints, deviations[..., np.newaxis, :, :])
+    """Errors (..., P) of the flat deviation sets (..., N), each at every nominal pose, in one batched call."""
+    pose_batch = forward_kinematics(robot, poses.joints, deviations[..., np.newaxis, :])
     return response_errors(poses, pose_batch, response, orientation_metric)

@@ -15,7 +15,7 @@ Public names
 ``analytic_estimate(robot, cases, poses, *, distribution="normal", k=1.0, correlation=None,
 response="position", orientation_metric="rpy") -> AnalyticEstimate``;
 ``deviation_variances(tolerances, distribution, k) -> ndarray (cases, F)``;
-``response_jacobian(robot, poses, response, metric) -> ndarray (P, 3, 4n)``.
+``response_jacobian(robot, poses, response, metric) -> ndarray (P, 3, N)``.
 """
 
 from __future__ import annotations
@@ -52,7 +52,7 @@ def _check_correlation(correlation: np.ndarray | None, factors: int) -> np.ndarr
 
 
 def response_jacobian(robot, poses: NominalPoses, response: str, metric: str | None) -> np.ndarray:
-    """d(response error vector)/d(DH parameters) at each pose, (P, 3, 4n), columns in ``parameter_names()`` order.
+    """d(response error vector)/d(parameters) at each pose, (P, 3, N), columns in ``parameter_names()`` order.
 
     Position: the position Jacobian (length unit per parameter unit); orientation: the roll-pitch-yaw angles'
     (``metric`` "rpy") or the small rotation vector's ("geodesic"), in degrees. ``response`` and ``metric`` as

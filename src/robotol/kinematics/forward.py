@@ -12,7 +12,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from robotol.errors import KinematicsError
-from robotol.kinematics.robot import Robot
+from robotol.kinematics.placement import axis_rotations, frame_deviations, rotations_from_rpy, tilted_axes
+from robotol.kinematics.robot import FRAME_KINDS, FRAMES, Robot
 
 DEFAULT_CHUNK_SIZE = 4096
 """Poses evaluated per chunk. Small enough that the working arrays stay in the CPU cache (for puma560 on the
@@ -73,59 +74,124 @@ def _link_step(convention, columns, theta, d, a, alpha):
 
 
 def _apply_transform(columns, transform):
-    """Right-multiply the frame by a constant 4x4 ``transform``."""
+    """Right-multiply the frame by ``transform``: a constant (4, 4) or one per sample, (m, 4, 4)."""
     c0, c1, c2, p = columns
-    rotation = transform[:3, :3]
-    new = tuple(c0 * rotation[0, j] + c1 * rotation[1, j] + c2 * rotation[2, j] for j in range(3))
-    offset = transform[:3, 3]
-    return (*new, p + c0 * offset[0] + c1 * offset[1] + c2 * offset[2])
+    rotation = transform[..., :3, :3]
+    new = tuple(c0 * rotation[..., 0, j] + c1 * rotation[..., 1, j] + c2 * rotation[..., 2, j] for j in range(3))
+    offset = transform[..., :3, 3]
+    return (*new, p + c0 * offset[..., 0] + c1 * offset[..., 1] + c2 * offset[..., 2])
 
 
-def _initial_frame(robot: Robot, ndim: int):
-    shape = (3,) + (1,) * ndim
-    base = robot.base
-    return (*(base[:3, j].reshape(shape) for j in range(3)), base[:3, 3].reshape(shape))
+def _transforms(rotation: np.ndarray, translation: np.ndarray) -> np.ndarray:
+    result = np.zeros((*translation.shape[:-1], 4, 4))
+    result[..., :3, :3] = rotation
+    result[..., :3, 3] = translation
+    result[..., 3, 3] = 1.0
+    return result
+
+
+def frame_transforms(robot: Robot, frames: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
+    """The base and tool transforms with the frame deviations ``frames`` (..., 2, 6) applied, each (..., 4, 4).
+
+    Without deviations the robot's constant (4, 4) base and tool.
+    """
+    if frames is None:
+        return robot.base, robot.tool
+    rotation, translation = frame_deviations(frames)
+    base = _transforms(rotation[..., 0, :, :], translation[..., 0, :]) @ robot.base
+    tool = robot.tool @ _transforms(rotation[..., 1, :, :], translation[..., 1, :])
+    return base, tool
+
+
+def _initial_frame(base: np.ndarray, ndim: int):
+    """The frame columns of ``base`` (4, 4) broadcast to ``ndim`` batch axes, or of per-sample bases (..., 4, 4)."""
+    if base.ndim == 2:
+        shape = (3,) + (1,) * ndim
+        return (*(base[:3, j].reshape(shape) for j in range(3)), base[:3, 3].reshape(shape))
+    return tuple(np.moveaxis(base[..., :3, j], -1, 0) for j in range(4))
 
 
 def link_parameters(robot: Robot, joints: np.ndarray, deviations: np.ndarray | None) -> np.ndarray:
-    """Effective DH parameters ``(theta, d, a, alpha)`` per link, shape (..., n, 4).
+    """Effective table parameters per joint, shape (..., n, k) (``k`` = ``len(robot.parameter_kinds)``).
 
-    The joint variable is added to theta (revolute) or d (prismatic), and ``deviations`` to all four.
+    The joint variable is added to its column (DH theta or d; URDF offset), and ``deviations`` (..., n, k) to all.
     """
-    joint_part = np.zeros((*joints.shape, 4))
-    prismatic = robot.prismatic
-    joint_part[..., ~prismatic, 0] = joints[..., ~prismatic]
-    joint_part[..., prismatic, 1] = joints[..., prismatic]
+    joint_part = np.zeros((*joints.shape, len(robot.parameter_kinds)))
+    joint_part[..., np.arange(robot.n_joints), robot.joint_parameter_column] = joints
     parameters = robot.dh + joint_part
     if deviations is not None:
         parameters = parameters + deviations
     return parameters
 
 
-def _check_deviations(robot: Robot, deviations) -> np.ndarray | None:
+def _check_deviations(robot: Robot, deviations) -> tuple[np.ndarray | None, np.ndarray | None]:
+    """Split ``deviations`` into table rows (..., n, k) and frame rows (..., 2, 6) (None when not given).
+
+    Accepted shapes: (..., n, k), the table only; (..., N), the flat vector of ``robot.parameter_names()``.
+    """
     if deviations is None:
-        return None
+        return None, None
+    rows = (robot.n_joints, len(robot.parameter_kinds))
+    count = robot.parameter_count
+    expected = f"(..., {rows[0]}, {rows[1]}) or (..., {count})"
     try:
         array = np.asarray(deviations, dtype=float)
     except (TypeError, ValueError) as error:
         raise KinematicsError(
-            f"robot {robot.name!r}: deviations must be real numbers, shape (..., {robot.n_joints}, 4); "
+            f"robot {robot.name!r}: deviations must be real numbers, shape {expected}; "
             f"got {type(deviations).__name__} ({' '.join(str(error).split())})"
         ) from None
-    if array.ndim < 2 or array.shape[-2:] != (robot.n_joints, 4):
-        raise KinematicsError(
-            f"robot {robot.name!r}: deviations must have shape (..., {robot.n_joints}, 4); got {array.shape}"
-        )
-    return array
+    if array.ndim >= 2 and array.shape[-2:] == rows:
+        return array, None
+    if array.ndim >= 1 and array.shape[-1] == count:
+        batch = array.shape[:-1]
+        table = array[..., : robot.dh.size].reshape(*batch, *rows)
+        frames = array[..., robot.dh.size :].reshape(*batch, len(FRAMES), len(FRAME_KINDS))
+        return table, frames
+    raise KinematicsError(f"robot {robot.name!r}: deviations must have shape {expected}; got {array.shape}")
+
+
+def urdf_steps(robot: Robot, parameters: np.ndarray):
+    """Yield per URDF joint ``(origin, placement, axis, motion_rotation, motion_translation)``.
+
+    ``parameters`` (..., n, 9) from :func:`link_parameters`. The joint transform is ``Trans(origin) placement
+    Trans(motion_translation) motion_rotation``: origin (..., 3), placement (..., 3, 3), axis (..., 3) (the tilted
+    unit axis in the placement frame), motion_rotation (..., 3, 3) or None (prismatic), motion_translation (..., 3)
+    or None (revolute).
+    """
+    for joint in range(robot.n_joints):
+        x, y, z, roll, pitch, yaw, value, tilt_a, tilt_b = (parameters[..., joint, kind] for kind in range(9))
+        origin = np.stack((x, y, z), axis=-1)
+        placement = rotations_from_rpy(roll, pitch, yaw)
+        axis = tilted_axes(robot.axes[joint], tilt_a, tilt_b)
+        if robot.joint_types[joint] == "revolute":
+            yield origin, placement, axis, axis_rotations(axis, value), None
+        else:
+            yield origin, placement, axis, None, axis * value[..., np.newaxis]
+
+
+def _urdf_chain_end(robot: Robot, parameters: np.ndarray, base: np.ndarray) -> tuple[np.ndarray, ...]:
+    """The frame ``(c0, c1, c2, p)``, each (3, m), after the last URDF joint, for parameters (m, n, 9)."""
+    m = parameters.shape[0]
+    rotation = np.broadcast_to(base[..., :3, :3], (m, 3, 3))
+    position = np.broadcast_to(base[..., :3, 3], (m, 3))
+    for origin, placement, _, motion_rotation, motion_translation in urdf_steps(robot, parameters):
+        position = position + (rotation @ origin[..., np.newaxis])[..., 0]
+        rotation = rotation @ placement
+        if motion_rotation is None:
+            position = position + (rotation @ motion_translation[..., np.newaxis])[..., 0]
+        else:
+            rotation = rotation @ motion_rotation
+    return (*(rotation[:, :, j].T for j in range(3)), position.T)
 
 
 def chain_frames(robot: Robot, parameters: np.ndarray):
-    """Yield the frame after the base and after each link, as ``(c0, c1, c2, p)`` arrays of shape (3, ...).
+    """Yield the frame after the base and after each DH link, as ``(c0, c1, c2, p)`` arrays of shape (3, ...).
 
     ``parameters`` has shape (..., n, 4) (from :func:`link_parameters`). The tool transform is not applied.
     """
     batch_ndim = parameters.ndim - 2
-    columns = _initial_frame(robot, batch_ndim)
+    columns = _initial_frame(robot.base, batch_ndim)
     yield columns
     for link in range(robot.n_joints):
         theta, d, a, alpha = (parameters[..., link, kind] for kind in range(4))
@@ -148,9 +214,11 @@ def forward_kinematics(
         The arm.
     joints : array_like, shape (..., n)
         Joint variables (radians for revolute joints, the length unit for prismatic ones).
-    deviations : array_like, shape (..., n, 4), optional
-        Added to each link's ``(theta, d, a, alpha)``. Its leading axes broadcast with those of ``joints``
-        (joints (P, n) with deviations (B, 1, n, 4) give poses of shape (B, P)).
+    deviations : array_like, shape (..., n, k) or (..., N), optional
+        Added to the parameters: (..., n, k) to each row of the table (``robot.parameter_kinds``, k = 4 for DH),
+        (..., N) to the flat vector of ``robot.parameter_names()`` (the table, then the base and tool frame
+        parameters). Its leading axes broadcast with those of ``joints`` (joints (P, n) with deviations
+        (B, 1, n, 4) give poses of shape (B, P)).
     chunk_size : int
         Poses evaluated at a time along the first batch axis; bounds the working memory.
 
@@ -160,20 +228,20 @@ def forward_kinematics(
         ``rotation`` (..., 3, 3) and ``position`` (..., 3), with the broadcast batch shape.
     """
     joints = robot.check_joints(joints)
-    deviations = _check_deviations(robot, deviations)
-    n = robot.n_joints
+    table, frames = _check_deviations(robot, deviations)
+    n, kinds = robot.n_joints, len(robot.parameter_kinds)
     try:
-        batch = (
-            joints.shape[:-1] if deviations is None else np.broadcast_shapes(joints.shape[:-1], deviations.shape[:-2])
-        )
+        batch = joints.shape[:-1] if table is None else np.broadcast_shapes(joints.shape[:-1], table.shape[:-2])
     except ValueError:
         raise KinematicsError(
-            f"robot {robot.name!r}: the batch axes of joints {joints.shape} and deviations {deviations.shape} "
+            f"robot {robot.name!r}: the batch axes of joints {joints.shape} and deviations {np.shape(deviations)} "
             "do not broadcast together"
         ) from None
     joints = np.broadcast_to(joints, (*batch, n))
-    if deviations is not None:
-        deviations = np.broadcast_to(deviations, (*batch, n, 4))
+    if table is not None:
+        table = np.broadcast_to(table, (*batch, n, kinds))
+    if frames is not None:
+        frames = np.broadcast_to(frames, (*batch, len(FRAMES), len(FRAME_KINDS)))
     rotation = np.empty((*batch, 3, 3))
     position = np.empty((*batch, 3))
     if len(batch) == 0:
@@ -183,8 +251,9 @@ def forward_kinematics(
         rows = max(1, int(chunk_size) // max(per_row, 1))
         slices = [slice(start, min(start + rows, batch[0])) for start in range(0, batch[0], rows)]
     for part in slices:
-        parameters = link_parameters(robot, joints[part], None if deviations is None else deviations[part])
-        columns = _chain_end(robot, parameters.reshape(-1, n, 4))
+        parameters = link_parameters(robot, joints[part], None if table is None else table[part])
+        part_frames = None if frames is None else frames[part].reshape(-1, len(FRAMES), len(FRAME_KINDS))
+        columns = _chain_end(robot, parameters.reshape(-1, n, kinds), part_frames)
         # rotation[part] is a contiguous block, so these reshapes are views into the result.
         block_rotation = rotation[part].reshape(-1, 3, 3)
         for j in range(3):
@@ -206,19 +275,25 @@ def cos_sin(angle: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return (1.0 - squared) * inverse, 2.0 * tangent * inverse
 
 
-def _chain_end(robot: Robot, parameters: np.ndarray) -> tuple[np.ndarray, ...]:
-    """The tool frame ``(c0, c1, c2, p)``, each (3, m), for flat parameters (m, n, 4).
+def _chain_end(robot: Robot, parameters: np.ndarray, frames: np.ndarray | None) -> tuple[np.ndarray, ...]:
+    """The tool frame ``(c0, c1, c2, p)``, each (3, m), for flat parameters (m, n, k) and frame deviations
+    (m, 2, 6) or None.
 
-    Same arithmetic as :func:`_link_step`, written in place on preallocated arrays (about 20 % faster), because
-    this is the hot loop of every Monte Carlo and Taguchi evaluation.
+    The DH chain uses the same arithmetic as :func:`_link_step`, written in place on preallocated arrays (about
+    20 % faster), because this is the hot loop of every Monte Carlo and Taguchi evaluation.
     """
+    base, tool = frame_transforms(robot, frames)
+    if robot.convention == "urdf":
+        return _apply_transform(_urdf_chain_end(robot, parameters, base), tool)
     m, n = parameters.shape[:2]
     # (n, m) contiguous rows per parameter kind
     theta, d, a, alpha = (np.ascontiguousarray(parameters[:, :, kind].T) for kind in range(4))
     cos_theta, sin_theta = cos_sin(theta)
     cos_alpha, sin_alpha = cos_sin(alpha)
-    base = robot.base
-    c0, c1, c2, p = (np.repeat(base[:3, column, None], m, axis=1) for column in range(4))
+    if base.ndim == 2:
+        c0, c1, c2, p = (np.repeat(base[:3, column, None], m, axis=1) for column in range(4))
+    else:
+        c0, c1, c2, p = (np.ascontiguousarray(base[:, :3, column].T) for column in range(4))
     x, y, scratch = np.empty((3, m)), np.empty((3, m)), np.empty((3, m))
     standard = robot.convention == "standard"
     for link in range(n):
@@ -249,6 +324,6 @@ def _chain_end(robot: Robot, parameters: np.ndarray) -> tuple[np.ndarray, ...]:
             c1 -= np.multiply(c0, st, out=scratch)
             p += np.multiply(c2, d[link], out=scratch)
             c0, x = x, c0
-    if np.array_equal(robot.tool, np.eye(4)):
+    if tool.ndim == 2 and np.array_equal(tool, np.eye(4)):
         return c0, c1, c2, p
-    return _apply_transform((c0, c1, c2, p), robot.tool)
+    return _apply_transform((c0, c1, c2, p), tool)

@@ -19,8 +19,9 @@ DEFAULT_RELATIVE_POSITION_TOLERANCE = 1e-6
 
 
 def length_scale(robot: Robot) -> float:
-    """A characteristic length of the arm: the sum of |d|, |a|, prismatic ranges and the base and tool offsets."""
-    scale = float(np.abs(robot.dh[:, 1:3]).sum())
+    """A characteristic length of the arm: the sum of its link lengths (DH |d|, |a|; URDF |x|, |y|, |z|), prismatic
+    ranges and the base and tool offsets."""
+    scale = float(np.abs(robot.lengths).sum())
     scale += float(np.abs(robot.joint_limits[robot.prismatic]).max(axis=1).sum()) if robot.prismatic.any() else 0.0
     scale += float(np.linalg.norm(robot.base[:3, 3]) + np.linalg.norm(robot.tool[:3, 3]))
     return scale if scale > 0.0 else 1.0

@@ -1,4 +1,5 @@
-"""The parameter Jacobian: first derivatives of the end-effector pose with respect to every DH parameter.
+"""The parameter Jacobian: first derivatives of the end-effector pose with respect to every kinematic parameter
+(the DH or URDF table, and the base and tool frame parameters).
 
 Each DH parameter moves the distal part of the chain by a screw about (or along) a known axis:
 
@@ -18,28 +19,30 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from robotol.kinematics.forward import _apply_transform, chain_frames, link_parameters
+from robotol.kinematics.forward import _apply_transform, chain_frames, link_parameters, urdf_steps
 from robotol.kinematics.metrics import rpy_angles
+from robotol.kinematics.placement import rotations_from_rpy, tilt_directions
 from robotol.kinematics.robot import Robot
 
 
 @dataclass(frozen=True, eq=False)
 class ParameterJacobian:
-    """Derivatives of the pose with respect to the DH parameters, columns in ``robot.parameter_names()`` order.
+    """Derivatives of the pose with respect to the parameters, columns in ``robot.parameter_names()`` order.
 
     Attributes
     ----------
-    position : numpy.ndarray, shape (..., 3, 4n)
+    position : numpy.ndarray, shape (..., 3, N)
         d(position)/d(parameter), in length unit per radian (angles) or length unit per length unit.
-    rotation : numpy.ndarray, shape (..., 3, 4n)
+    rotation : numpy.ndarray, shape (..., 3, N)
         Small-rotation vector w in the world frame per unit parameter: ``dR R^T = [w]x``.
-    rpy : numpy.ndarray, shape (..., 3, 4n)
+    rpy : numpy.ndarray, shape (..., 3, N)
         d(phi, Gamma, psi)/d(parameter) of the roll-pitch-yaw angles ``R = Rz(phi) Ry(Gamma) Rx(psi)``; infinite
         or NaN at Gamma = +-90 deg, where the angles are singular.
     names : tuple of str
         The parameter name of each column.
     joint_columns : tuple of int
-        Column of each joint variable's derivative (the theta column for revolute, d for prismatic joints).
+        Column of each joint variable's derivative (DH: the theta column for revolute, d for prismatic joints;
+        URDF: the offset column).
     """
 
     position: np.ndarray
@@ -85,27 +88,7 @@ def rpy_rates(rotation: np.ndarray, angular: np.ndarray) -> np.ndarray:
     return np.stack((roll_rate, pitch_rate, yaw_rate), axis=-2)
 
 
-def parameter_jacobian(robot: Robot, joints: np.ndarray) -> ParameterJacobian:
-    """Jacobian of the end-effector pose with respect to the 4n DH parameters at nominal parameters.
-
-    Parameters
-    ----------
-    robot : Robot
-    joints : array_like, shape (..., n)
-        Joint variables.
-
-    Returns
-    -------
-    ParameterJacobian
-        ``position``, ``rotation`` and ``rpy``, each (..., 3, 4n).
-    """
-    joints = robot.check_joints(joints)
-    parameters = link_parameters(robot, joints, None)
-    frames = list(chain_frames(robot, parameters))
-    end = _apply_transform(frames[-1], robot.tool)
-    end_point = end[3]
-    batch = joints.shape[:-1]
-    zero = np.zeros((3, *batch))
+def _dh_columns(robot: Robot, frames: list, end_point: np.ndarray, zero: np.ndarray) -> tuple[list, list]:
     position_columns, rotation_columns = [], []
     for link in range(robot.n_joints):
         before, after = frames[link], frames[link + 1]
@@ -131,14 +114,129 @@ def parameter_jacobian(robot: Robot, joints: np.ndarray) -> ParameterJacobian:
             zero,
             np.broadcast_to(alpha_axis, zero.shape),
         ]
-    # (4n, 3, *batch) -> (*batch, 3, 4n)
+    return position_columns, rotation_columns
+
+
+def _axes_first(vectors: np.ndarray) -> np.ndarray:
+    """(..., 3) -> (3, ...)."""
+    return np.moveaxis(vectors, -1, 0)
+
+
+def _urdf_columns(robot: Robot, parameters: np.ndarray) -> tuple[list, list, tuple]:
+    """Columns of the URDF table parameters and the frame after the last joint ``(c0, c1, c2, p)``, each (3, ...).
+
+    Per joint, with the frame before it ``(R, o)``, the placement frame ``(R P, o + R origin)`` and the joint's
+    motion ``(M, t)``: x, y, z slide along R's axes; yaw, pitch and roll rotate about ``R z``, ``R Rz(yaw) y`` and
+    ``R P x`` through the placement origin; the offset rotates about (slides along) the joint axis ``R P u``; a
+    tilt of the axis about ``e`` is ``Rot(e) M Rot(e)^T``, a rotation about ``R P e`` through the placement origin
+    followed by the opposite one about ``R P M e`` through the frame after the motion.
+    """
+    batch = parameters.shape[:-2]
+    rotation = np.broadcast_to(robot.base[:3, :3], (*batch, 3, 3))
+    position = np.broadcast_to(robot.base[:3, 3], (*batch, 3))
+    steps = []  # per joint: the placement frame, the yaw-rotated frame, the motion, the tilt directions
+    for joint, (origin, placement, _, motion_rotation, motion_translation) in enumerate(urdf_steps(robot, parameters)):
+        before = rotation
+        placement_point = position + (rotation @ origin[..., np.newaxis])[..., 0]
+        placement_rotation = rotation @ placement
+        yaw = parameters[..., joint, 5]
+        yawed = before @ rotations_from_rpy(np.zeros_like(yaw), np.zeros_like(yaw), yaw)
+        if motion_rotation is None:
+            after_point = placement_point + (placement_rotation @ motion_translation[..., np.newaxis])[..., 0]
+            after_rotation = placement_rotation
+        else:
+            after_point = placement_point
+            after_rotation = placement_rotation @ motion_rotation
+        steps.append((before, placement_point, placement_rotation, yawed, after_point, after_rotation))
+        rotation, position = after_rotation, after_point
+    end = _apply_transform((*(_axes_first(rotation[..., :, j]) for j in range(3)), _axes_first(position)), robot.tool)
+    end_point = end[3]
+    zero = np.zeros((3, *batch))
+    position_columns, rotation_columns = [], []
+
+    def rotation_about(axis, point):
+        return _cross(axis, end_point - point), axis
+
+    for joint, (before, placement_point, placement_rotation, yawed, after_point, after_rotation) in enumerate(steps):
+        point = _axes_first(placement_point)
+        columns = [(_axes_first(before[..., :, k]), zero) for k in range(3)]
+        columns += [
+            rotation_about(_axes_first(placement_rotation[..., :, 0]), point),
+            rotation_about(_axes_first(yawed[..., :, 1]), point),
+            rotation_about(_axes_first(before[..., :, 2]), point),
+        ]
+        axis = _axes_first(placement_rotation @ robot.axes[joint])
+        if robot.joint_types[joint] == "revolute":
+            columns.append(rotation_about(axis, point))
+        else:
+            columns.append((axis, zero))
+        for direction in tilt_directions(robot.axes[joint]):
+            first = _axes_first(placement_rotation @ direction)
+            second = _axes_first(after_rotation @ direction)
+            moved = _cross(first, end_point - point) - _cross(second, end_point - _axes_first(after_point))
+            columns.append((moved, first - second))
+        position_columns += [np.broadcast_to(column[0], zero.shape) for column in columns]
+        rotation_columns += [np.broadcast_to(column[1], zero.shape) for column in columns]
+    return position_columns, rotation_columns, end
+
+
+def _frame_columns(end: tuple, zero: np.ndarray) -> tuple[list, list]:
+    """Columns of ``base.*`` (world axes through the world origin) and ``tool.*`` (tool axes through the tool
+    point): x, y, z slide, roll, pitch, yaw rotate about the x, y, z axes."""
+    end_point = end[3]
+    position_columns, rotation_columns = [], []
+    world = np.eye(3)
+    for k in range(3):
+        axis = np.broadcast_to(world[:, k].reshape((3,) + (1,) * (zero.ndim - 1)), zero.shape)
+        position_columns.append(axis)
+        rotation_columns.append(zero)
+    for k in range(3):
+        axis = np.broadcast_to(world[:, k].reshape((3,) + (1,) * (zero.ndim - 1)), zero.shape)
+        position_columns.append(_cross(axis, end_point))
+        rotation_columns.append(axis)
+    for k in range(3):
+        position_columns.append(np.broadcast_to(end[k], zero.shape))
+        rotation_columns.append(zero)
+    for k in range(3):
+        position_columns.append(zero)
+        rotation_columns.append(np.broadcast_to(end[k], zero.shape))
+    return position_columns, rotation_columns
+
+
+def parameter_jacobian(robot: Robot, joints: np.ndarray) -> ParameterJacobian:
+    """Jacobian of the end-effector pose with respect to the flat parameter vector at nominal parameters.
+
+    Parameters
+    ----------
+    robot : Robot
+    joints : array_like, shape (..., n)
+        Joint variables.
+
+    Returns
+    -------
+    ParameterJacobian
+        ``position``, ``rotation`` and ``rpy``, each (..., 3, N), columns in ``robot.parameter_names()`` order
+        (the table row by row, then ``base.*`` and ``tool.*``); angles per radian.
+    """
+    joints = robot.check_joints(joints)
+    parameters = link_parameters(robot, joints, None)
+    batch = joints.shape[:-1]
+    zero = np.zeros((3, *batch))
+    if robot.convention == "urdf":
+        position_columns, rotation_columns, end = _urdf_columns(robot, parameters)
+    else:
+        frames = list(chain_frames(robot, parameters))
+        end = _apply_transform(frames[-1], robot.tool)
+        position_columns, rotation_columns = _dh_columns(robot, frames, end[3], zero)
+    frame_position, frame_rotation = _frame_columns(end, zero)
+    position_columns += frame_position
+    rotation_columns += frame_rotation
+    # (N, 3, *batch) -> (*batch, 3, N)
     position = np.moveaxis(np.stack(position_columns, axis=0), (0, 1), (-1, -2))
     rotation = np.moveaxis(np.stack(rotation_columns, axis=0), (0, 1), (-1, -2))
     end_rotation = np.moveaxis(np.stack(end[:3], axis=-1), 0, -2)
-    kinds = 4
-    joint_columns = tuple(
-        link * kinds + (1 if joint_type == "prismatic" else 0) for link, joint_type in enumerate(robot.joint_types)
-    )
+    kinds = len(robot.parameter_kinds)
+    joint_columns = tuple(int(link * kinds + column) for link, column in enumerate(robot.joint_parameter_column))
     return ParameterJacobian(
         position=np.ascontiguousarray(position),
         rotation=np.ascontiguousarray(rotation),

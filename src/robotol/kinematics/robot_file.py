@@ -19,12 +19,15 @@ import numpy as np
 from robotol.errors import KinematicsError, RobotFileError, UnknownNameError
 from robotol.files import read_bounded
 from robotol.kinematics.metrics import rotation_from_rpy
-from robotol.kinematics.robot import CONVENTIONS, JOINT_TYPES, Robot
+from robotol.kinematics.robot import JOINT_TYPES, Robot
+from robotol.kinematics.urdf import load_urdf
 
 LENGTH_UNITS = ("m", "cm", "mm", "in", "ft")
 TOP_LEVEL_KEYS = ("name", "description", "source", "convention", "length_unit", "base", "tool", "links")
 LINK_KEYS = ("joint", "theta_offset_deg", "d", "a", "alpha_deg", "limits_deg", "limits")
 TRANSFORM_KEYS = ("xyz", "rpy_deg")
+DH_CONVENTIONS = ("standard", "modified")
+"""Conventions of a robot TOML file (a URDF robot comes from a URDF file)."""
 DEFAULT_REVOLUTE_LIMITS_DEG = (-180.0, 180.0)
 MAX_ROBOT_FILE_BYTES = 16 * 2**20
 """Largest robot file read, bytes (a robot of a thousand links takes about 100 kB)."""
@@ -145,7 +148,7 @@ def robot_from_mapping(mapping: Mapping[str, Any], *, origin: str) -> Robot:
     name = _string(origin, "name", mapping.get("name"))
     if not name.strip():
         raise _fail(origin, "name", "must not be empty")
-    convention = _choice(origin, "convention", mapping.get("convention"), CONVENTIONS)
+    convention = _choice(origin, "convention", mapping.get("convention"), DH_CONVENTIONS)
     length_unit = _choice(origin, "length_unit", mapping.get("length_unit"), LENGTH_UNITS)
     links = mapping.get("links")
     if not isinstance(links, list) or not links:
@@ -181,12 +184,22 @@ def _parse_toml(text: str, origin: str) -> dict[str, Any]:
         raise RobotFileError(f"{origin}: invalid TOML: {error}") from error
 
 
-def load_robot(name_or_path: str | Path) -> Robot:
-    """Load a built-in robot by name, or a robot TOML file by path.
+def is_urdf_path(name_or_path: str | Path) -> bool:
+    """True for a path ending in ``.urdf`` or ``.xacro`` (read by :func:`robotol.kinematics.urdf.load_urdf`)."""
+    return str(name_or_path).lower().endswith((".urdf", ".xacro"))
 
-    A string is taken as a path when it ends in ``.toml`` or contains a path separator; otherwise it must be one
-    of :func:`builtin_robot_names` (else :class:`UnknownNameError` listing them).
+
+def load_robot(name_or_path: str | Path, *, base_link: str | None = None, tip_link: str | None = None) -> Robot:
+    """Load a built-in robot by name, a robot TOML file, or a URDF file (``.urdf``) by path.
+
+    A string is taken as a path when it ends in ``.toml`` or ``.urdf`` or contains a path separator; otherwise it
+    must be one of :func:`builtin_robot_names` (else :class:`UnknownNameError` listing them). ``base_link`` and
+    ``tip_link`` choose a URDF file's chain (see :func:`robotol.kinematics.urdf.robot_from_urdf`).
     """
+    if is_urdf_path(name_or_path):
+        return load_urdf(name_or_path, base_link=base_link, tip_link=tip_link)
+    if base_link is not None or tip_link is not None:
+        raise RobotFileError(f"{name_or_path}: base_link and tip_link apply to URDF files only")
     text_form = str(name_or_path)
     is_path = isinstance(name_or_path, Path) or text_form.endswith(".toml") or "/" in text_form or "\\" in text_form
     if not is_path:
