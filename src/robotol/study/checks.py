@@ -12,6 +12,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from itertools import pairwise
 
+from robotol.kinematics.robot import parameter_is_angle
 from robotol.study.problems import StudyProblem, format_value
 from robotol.study.schema import RESPONSE_NAMES, StudyConfig
 
@@ -24,7 +25,9 @@ MAX_ANGLE_TOLERANCE_DEG = 180.0
 
 
 def parameter_kind(parameter: str) -> str:
-    """``"theta3"`` -> ``"theta"`` (the schema has already checked the pattern)."""
+    """``"theta3"`` -> ``"theta"``, ``"elbow.yaw_deg"`` -> ``"yaw_deg"`` (the schema has checked the pattern)."""
+    if "." in parameter:
+        return parameter.rpartition(".")[2]
     return parameter.rstrip("0123456789")
 
 
@@ -45,10 +48,14 @@ def check_config(config: StudyConfig) -> None:
 
 def _check_robot(config: StudyConfig) -> None:
     robot = config.robot
-    given = [key for key in ("builtin", "file", "inline") if getattr(robot, key) is not None]
+    given = [key for key in ("builtin", "file", "inline", "urdf") if getattr(robot, key) is not None]
     if len(given) != 1:
         detail = "none is given" if not given else f"got {', '.join(given)}"
-        raise StudyProblem(("robot",), f"give exactly one of builtin, file or inline; {detail}")
+        raise StudyProblem(("robot",), f"give exactly one of builtin, file, inline or urdf; {detail}")
+    if robot.urdf is None:
+        for key in ("base_link", "tip_link", "tool", "length_unit"):
+            if getattr(robot, key) is not None:
+                raise StudyProblem(("robot", key), f"applies to a URDF robot (urdf = ...) only; got {given[0]}")
 
 
 def _check_poses(config: StudyConfig) -> None:
@@ -81,8 +88,7 @@ def _check_factors(config: StudyConfig) -> None:
     names: dict[str, int] = {}
     for index, factor in enumerate(config.factors):
         path = ("factors", index)
-        kind = parameter_kind(factor.parameter)
-        is_angle = kind in ANGLE_KINDS
+        is_angle = parameter_is_angle(factor.parameter)
         if factor.parameter in parameters:
             raise StudyProblem(
                 (*path, "parameter"),

@@ -21,13 +21,13 @@ import numpy as np
 from robotol.analysis import anova, loosest_case
 from robotol.design.assignment import choose_array
 from robotol.design.catalogue import get_array
-from robotol.design.factors import ToleranceFactor, tolerance_factor
+from robotol.design.factors import ToleranceFactor, parameter_flat_indices, tolerance_factor
 from robotol.design.inner import InnerDesign, inner_design
 from robotol.design.noise import NoisePlan, noise_plan
 from robotol.design.resolution import Placement, describe_placement, place_factors
 from robotol.errors import RobotolError, StudyFileError
 from robotol.evaluate.poses import NominalPoses, joint_poses
-from robotol.kinematics import Robot, load_robot, robot_from_mapping
+from robotol.kinematics import Robot, load_robot, load_urdf, robot_from_mapping
 from robotol.kinematics.inverse import inverse_kinematics, length_scale
 from robotol.kinematics.metrics import rotation_from_rpy
 from robotol.study.checks import AUTO, FULL_FACTORIAL, RESPONSES_OF_MEASURE, factor_names, parameter_kind
@@ -192,7 +192,7 @@ def _anova_interactions(config, settings: AnalysisSection) -> tuple[tuple[str, s
 
 def _robot(study: StudyFile) -> Robot:
     section = study.config.robot
-    key = "builtin" if section.builtin is not None else "file" if section.file is not None else "inline"
+    key = next(key for key in ("builtin", "file", "urdf", "inline") if getattr(section, key) is not None)
     try:
         if section.builtin is not None:
             if "/" in section.builtin or "\\" in section.builtin or section.builtin.endswith(".toml"):
@@ -203,6 +203,8 @@ def _robot(study: StudyFile) -> Robot:
             if not path.is_absolute():
                 path = study.base_directory / path
             robot = load_robot(path)
+        elif section.urdf is not None:
+            robot = _urdf_robot(study, section)
         else:
             robot = robot_from_mapping(section.inline, origin=INLINE_ORIGIN)
     except StudyFileError:
@@ -215,6 +217,20 @@ def _robot(study: StudyFile) -> Robot:
     return robot
 
 
+def _urdf_robot(study: StudyFile, section) -> Robot:
+    path = Path(section.urdf)
+    if not path.is_absolute():
+        path = study.base_directory / path
+    tool = None
+    if section.tool is not None:
+        tool = np.eye(4)
+        tool[:3, :3] = rotation_from_rpy(*np.radians(section.tool.rpy_deg))
+        tool[:3, 3] = section.tool.xyz
+    return load_urdf(
+        path, base_link=section.base_link, tip_link=section.tip_link, tool=tool, length_unit=section.length_unit or "m"
+    )
+
+
 def _check_robot_lengths(study: StudyFile, robot: Robot, path: tuple[str, ...]) -> None:
     """Refuse link lengths, prismatic ranges and base/tool offsets beyond :data:`MAX_ROBOT_LENGTH`.
 
@@ -223,7 +239,12 @@ def _check_robot_lengths(study: StudyFile, robot: Robot, path: tuple[str, ...]) 
     inline = path == ("robot", "inline")
     bound = f"a robot length is at most {MAX_ROBOT_LENGTH:g} in magnitude ({robot.length_unit})"
     prismatic_limits = np.where(robot.prismatic[:, None], robot.joint_limits, 0.0)
-    for key, column in (("d", robot.dh[:, 1:2]), ("a", robot.dh[:, 2:3]), ("limits", prismatic_limits)):
+    lengths = (
+        (("x, y, z", robot.lengths),)
+        if robot.convention == "urdf"
+        else (("d", robot.dh[:, 1:2]), ("a", robot.dh[:, 2:3]))
+    )
+    for key, column in (*lengths, ("limits", prismatic_limits)):
         magnitudes = np.abs(column).max(axis=1)
         too_long = np.flatnonzero(~(magnitudes <= MAX_ROBOT_LENGTH))
         if too_long.size:
@@ -329,8 +350,19 @@ def _factors(study: StudyFile, robot: Robot) -> tuple[ToleranceFactor, ...]:
     valid = robot.parameter_names()
     for index, section in enumerate(study.config.factors):
         path = ("factors", index)
-        link = int(section.parameter[len(parameter_kind(section.parameter)) :])
-        if link > robot.n_joints:
+        if "." in section.parameter:
+            # A URDF joint's or a frame's parameter: the robot's own names decide.
+            try:
+                parameter_flat_indices(robot, [section.parameter])
+            except RobotolError as error:
+                raise study.error((*path, "parameter"), str(error)) from None
+        elif robot.convention == "urdf":
+            raise study.error(
+                (*path, "parameter"),
+                f"got {format_value(section.parameter)}; robot {robot.name!r} is a URDF chain: its parameters are "
+                f"named after its joints ({', '.join(robot.joint_names)}), e.g. {robot.parameter_names()[6]}",
+            )
+        elif int(section.parameter[len(parameter_kind(section.parameter)) :]) > robot.n_joints:
             raise study.error(
                 (*path, "parameter"),
                 f"got {format_value(section.parameter)}; robot {robot.name!r} has links 1..{robot.n_joints} "

@@ -11,7 +11,7 @@ Public names: ``SCHEMA_VERSION``, ``StudyConfig`` and its sections (``StudySecti
 ``PoseSection``, ``FactorSection``, ``InnerDesignSection``, ``OuterDesignSection``, ``DesignSection``,
 ``ResponsesSection``, ``TaguchiSection``, ``MonteCarloSection``, ``AnalyticSection``, ``EstimatorsSection``,
 ``AnalysisSection``, ``AnalysisOverrideSection``), ``ESTIMATOR_NAMES``, ``ANALYSIS_KEYS``, ``RESPONSE_NAMES``,
-``MIN_SAMPLES``, ``MAX_SAMPLES``, ``as_immutable``.
+``MIN_SAMPLES``, ``MAX_SAMPLES``, ``as_immutable``, ``TransformSection``.
 """
 
 from __future__ import annotations
@@ -31,7 +31,13 @@ MAX_SAMPLES = 100_000_000
 FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
 PositiveFloat = Annotated[float, Field(gt=0.0, allow_inf_nan=False)]
 Name = Annotated[str, Field(min_length=1, max_length=64, pattern=r"^[A-Za-z][A-Za-z0-9_.+-]*$")]
-Parameter = Annotated[str, Field(pattern=r"^(theta|alpha|d|a)[1-9][0-9]*$")]
+Parameter = Annotated[
+    str,
+    Field(
+        pattern=r"^((theta|alpha|d|a)[1-9][0-9]*|\S+\.(x|y|z|roll_deg|pitch_deg|yaw_deg|offset_deg|offset|axis_a_deg|axis_b_deg))$"
+    ),
+]
+"""A DH parameter (``theta2``), a URDF joint's (``elbow_joint.yaw_deg``) or a frame's (``base.x``)."""
 Row3 = tuple[FiniteFloat, FiniteFloat, FiniteFloat]
 Column = Annotated[int, Field(ge=1, le=1000)]
 
@@ -48,15 +54,31 @@ class StudySection(_Section):
     description: str = ""
 
 
-class RobotSection(_Section):
-    """``[robot]``: exactly one of ``builtin``, ``file`` (relative to the study file) or ``inline``.
+class TransformSection(_Section):
+    """A rigid transform: ``xyz`` (length unit) and ``rpy_deg`` = (phi, Gamma, psi) of Rz(phi) Ry(Gamma) Rx(psi),
+    as in robot files and poses."""
 
-    ``inline`` is a table with the content of a robot file (the schema of ``robotol robots show``).
+    xyz: Row3 = (0.0, 0.0, 0.0)
+    rpy_deg: Row3 = (0.0, 0.0, 0.0)
+
+
+class RobotSection(_Section):
+    """``[robot]``: exactly one of ``builtin``, ``file`` (relative to the study file), ``inline`` or ``urdf``.
+
+    ``inline`` is a table with the content of a robot file (the schema of ``robotol robots show``). ``urdf`` is a
+    URDF file (relative to the study file) with the chain from ``base_link`` (default: the root link) to
+    ``tip_link`` (default: the single leaf link), an optional ``tool`` transform after ``tip_link`` and the
+    ``length_unit`` of the study (default ``"m"``, the URDF's own; the file's lengths are converted).
     """
 
     builtin: Annotated[str, Field(min_length=1)] | None = None
     file: Annotated[str, Field(min_length=1)] | None = None
     inline: dict[str, Any] | None = None
+    urdf: Annotated[str, Field(min_length=1)] | None = None
+    base_link: Annotated[str, Field(min_length=1)] | None = None
+    tip_link: Annotated[str, Field(min_length=1)] | None = None
+    tool: TransformSection | None = None
+    length_unit: Literal["m", "cm", "mm", "in", "ft"] | None = None
 
 
 class PoseSection(_Section):
@@ -77,11 +99,12 @@ class PoseSection(_Section):
 
 
 class FactorSection(_Section):
-    """``[[factors]]``: one toleranced DH parameter and its candidate tolerances, tightest first (level 1 is the
+    """``[[factors]]``: one toleranced parameter and its candidate tolerances, tightest first (level 1 is the
     tightest, the last level the loosest; a wrong order is an error, see :mod:`robotol.study.checks`).
 
-    Angles (``theta<i>``, ``alpha<i>``) take ``tolerances_deg``; lengths (``d<i>``, ``a<i>``) take ``tolerances``
-    in the robot's length unit; ``unit``, if given, must equal that unit (a guard, not a conversion).
+    Angles (``theta<i>``, ``alpha<i>``, names ending in ``_deg``) take ``tolerances_deg``; lengths (``d<i>``,
+    ``a<i>``, ``<joint>.x``, ``base.z``, a prismatic ``<joint>.offset``) take ``tolerances`` in the robot's length
+    unit; ``unit``, if given, must equal that unit (a guard, not a conversion).
     """
 
     parameter: Parameter
