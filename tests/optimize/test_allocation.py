@@ -94,14 +94,16 @@ def test_infeasible_target_reports_the_best_achievable():
     assert not continuous.feasible and continuous.best_sn_db == pytest.approx(result.best_sn_db)
 
 
-def test_factor_without_effect_is_widenable_to_infinity():
+def test_factor_without_effect_is_no_effect_not_widenable():
     model = MeanSquareModel(("theta4", "theta5"), np.array([[9.0, 0.0]]), "position", "in")
     grades = [0.05 * DEG, 0.1 * DEG]
     costs = [FactorCost(name, ReciprocalCost(0.0, 1.0), grades, (grades[0], grades[1])) for name in model.parameters]
     result = allocate(model, costs, Target("max_rms_error", 3 * 0.07 * DEG))
     assert result.tolerances[1] == grades[1]
     assert math.isinf(result.widening_limits[1])
-    assert "theta5" in result.widenable and "theta4" not in result.widenable
+    # Its tolerance does not matter: "no effect", not advice to widen it.
+    assert result.no_effect == ("theta5",)
+    assert "theta5" not in result.widenable and "theta4" not in result.widenable
     assert result.widening_limits[0] == pytest.approx(0.07 * DEG)
     np.testing.assert_allclose(result.contribution, [1.0, 0.0])
 

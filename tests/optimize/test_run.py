@@ -48,7 +48,7 @@ def test_theta5_is_left_at_its_loosest_grade(rhino_result):
     allocation = rhino_result.allocation
     user = rhino_result.user_tolerances
     assert user["theta5"] == pytest.approx(0.2)
-    assert "theta5" in allocation.widenable
+    assert "theta5" in allocation.no_effect and "theta5" not in allocation.widenable
     assert math.isinf(allocation.widening_limits[4])
     assert allocation.contribution[4] == 0.0
     # theta4 has the longest lever arm at this pose: it gets the tightest tolerance.

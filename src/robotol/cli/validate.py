@@ -14,7 +14,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "validate",
         help="check a study file (schema, robot, poses, designs) without running it",
         description="Validate a study file: the schema, the robot, inverse kinematics of Cartesian targets, the "
-        "inner and outer designs and the analysis terms. Prints one OK line, or one error line (exit 2).",
+        "inner and outer designs and the analysis terms. Prints one OK line (then a note per factor with no "
+        "first-order effect or redundant with others), or one error line (exit 2).",
     )
     parser.add_argument("study", help="the study file (TOML)")
     add_format_option(parser)
@@ -37,6 +38,8 @@ def validate_command(arguments: argparse.Namespace) -> int:
         "responses": list(resolved.responses),
         "estimators": list(resolved.estimators),
         "planned_evaluations": planned_evaluations(resolved),
+        "no_effect": list(resolved.identifiability.no_effect),
+        "redundant": [list(group) for group in resolved.identifiability.redundant],
     }
     if arguments.format == "json":
         print_json(summary)
@@ -47,4 +50,6 @@ def validate_command(arguments: argparse.Namespace) -> int:
         f"({resolved.inner.array.name} x {resolved.noise.array.name}), responses {', '.join(resolved.responses)}, "
         f"estimators {', '.join(resolved.estimators)}, {planned_evaluations(resolved)} evaluations planned"
     )
+    for line in resolved.identifiability.lines(resolved.factor_labels):
+        print(f"note: {line}")
     return 0

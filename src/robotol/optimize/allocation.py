@@ -107,7 +107,11 @@ class Allocation:
         ``inf`` for a factor with no first-order effect, ``nan`` when infeasible.
     widenable : tuple of str
         Factors whose loosest allowed tolerance (largest grade, or upper bound) is within their widening limit:
-        they can be set to it at no loss of feasibility (the paper's saving on insignificant factors).
+        they can be set to it at no loss of feasibility (the paper's saving on insignificant factors). Factors with
+        no first-order effect are not among them (see ``no_effect``).
+    no_effect : tuple of str
+        Factors with no first-order effect at any pose: their tolerance does not matter, which is no advice to
+        widen them (their widening limit is ``inf``).
     contribution : np.ndarray (F,)
         Share of the limiting pose's mean square (or, for ``"mean"``, of the pooled mean square) per factor.
     pareto : ParetoFront
@@ -137,6 +141,7 @@ class Allocation:
     contribution: np.ndarray
     pareto: ParetoFront
     evaluated: int
+    no_effect: tuple[str, ...] = ()
 
 
 def _readonly(array: np.ndarray) -> np.ndarray:
@@ -367,7 +372,7 @@ def _continuous(
 
 def _widening(
     model: MeanSquareModel, costs: Sequence[FactorCost], tolerances: np.ndarray, target: Target, method: str
-) -> tuple[np.ndarray, tuple[str, ...]]:
+) -> tuple[np.ndarray, tuple[str, ...], tuple[str, ...]]:
     rows = model.rows(target.aggregate)  # (R, F)
     ceiling = target.max_mean_square
     squares = tolerances * tolerances
@@ -383,10 +388,14 @@ def _widening(
             np.inf if not np.any(effective) else float(np.min(np.sqrt(room[effective] / rows[effective, index])))
         )
     loosest = np.array([cost.grades[-1] if method == "exhaustive" else cost.bounds[1] for cost in costs], dtype=float)
+    effect = np.any(rows > 0.0, axis=0)
     widenable = tuple(
-        cost.name for cost, limit, loose in zip(costs, limits, loosest, strict=True) if loose <= limit * (1 + 1e-9)
+        cost.name
+        for cost, limit, loose, has_effect in zip(costs, limits, loosest, effect, strict=True)
+        if has_effect and loose <= limit * (1 + 1e-9)
     )
-    return limits, widenable
+    no_effect = tuple(cost.name for cost, has_effect in zip(costs, effect, strict=True) if not has_effect)
+    return limits, widenable, no_effect
 
 
 def allocate(
@@ -444,7 +453,7 @@ def allocate(
     else:
         tightest = np.array([cost.bounds[0] for cost in costs])
     best_sn = float(sn_from_mean_square(model.aggregate_mean_square(tightest, target.aggregate)))
-    limits, widenable = _widening(model, costs, tolerances, target, chosen_method)
+    limits, widenable, no_effect = _widening(model, costs, tolerances, target, chosen_method)
     if chosen_method == "continuous":
         active = feasible and mean_square >= target.max_mean_square * (1.0 - 1e-6)
     else:
@@ -478,6 +487,7 @@ def allocate(
         best_sn_db=best_sn,
         widening_limits=_readonly(limits),
         widenable=widenable,
+        no_effect=no_effect,
         contribution=_readonly(contribution),
         pareto=front,
         evaluated=int(evaluated),

@@ -93,6 +93,7 @@ def optimization_document(result: OptimizationResult) -> dict[str, Any]:
         "pose_sn_db": dict(zip(poses_names, allocation.pose_sn_db.tolist(), strict=True)),
         "best_sn_db": allocation.best_sn_db,
         "widenable": list(allocation.widenable),
+        "no_effect": list(allocation.no_effect),
         "widening_limits": result.in_user_units(allocation.widening_limits),
         "contribution": _by_factor(result, allocation.contribution),
     }
@@ -134,11 +135,14 @@ def optimization_text(result: OptimizationResult, data: dict[str, Any]) -> str:
     for factor in result.factors:
         parameter = factor.parameter
         limit = data["widening_limits"][parameter]
+        advice = (
+            "yes" if parameter in allocation.widenable else "no effect" if parameter in allocation.no_effect else ""
+        )
         lines.append(
             f"{parameter:<10} {factor.name:<8} {format_number(data['tolerances'][parameter]):>12} "
             f"{data['units'][parameter]:<5} {format_number(100.0 * data['contribution'][parameter], 3):>6}% "
             f"{'any' if math.isinf(limit) else format_number(limit):>12}  "
-            f"{'yes' if parameter in allocation.widenable else ''}"
+            f"{advice}"
         )
     lines += [
         "",

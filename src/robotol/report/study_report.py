@@ -28,6 +28,7 @@ from robotol.report.document import (
 from robotol.report.figures import Figure, study_figures
 from robotol.report.format import format_number
 from robotol.report.tables import csv_text
+from robotol.study.resolve import factor_labels
 from robotol.study.result import DeviationSpread, SNEstimate, StudyAnalysis, StudyResult, result_json_text
 from robotol.study.tables import (
     anova_table,
@@ -94,8 +95,16 @@ def _response_findings(result: StudyResult, analysis: StudyAnalysis) -> list[str
             )
     else:
         lines += _tightening_findings(analysis, unit)
+    # A factor with no first-order effect is not "cheap to widen": its tolerance does not matter (said once, in
+    # the identifiability finding).
+    no_effect = set() if result.identifiability is None else set(result.identifiability.no_effect)
+    no_effect_names = {factor.name for factor in result.factors if factor.parameter in no_effect}
+    # Main effects only, told apart by the factor names (a factor named "wrist.x" is not an interaction).
+    main_effects = set(result.factor_names)
     insignificant = [
-        row.source for row in analysis.anova.term_rows if row.source not in significant and "x" not in row.source
+        row.source
+        for row in analysis.anova.term_rows
+        if row.source in main_effects and row.source not in significant and row.source not in no_effect_names
     ]
     if insignificant and significant:
         lines.append(
@@ -229,6 +238,8 @@ def findings(result: StudyResult) -> tuple[str, ...]:
     for response in result.responses:
         lines += _response_findings(result, result.analysis(response))
     lines += design_findings(result)
+    if result.identifiability is not None:
+        lines += result.identifiability.lines(factor_labels(result.factors))
     if len(result.estimators) > 1:
         for response in result.responses:
             estimator = result.primary_estimator_of(response)

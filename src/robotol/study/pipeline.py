@@ -358,4 +358,5 @@ def run_study(
         estimates=estimates,
         analyses=analyses,
         primary_estimator=resolved.analysis_estimator,
+        identifiability=resolved.identifiability,
     )

@@ -19,6 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from robotol.analysis import anova, loosest_case
+from robotol.analysis.identifiability import Identifiability, identifiability
 from robotol.design.assignment import choose_array
 from robotol.design.catalogue import get_array
 from robotol.design.factors import ToleranceFactor, parameter_flat_indices, tolerance_factor
@@ -98,6 +99,8 @@ class ResolvedStudy:
         One per response, in the order of ``responses``: the settings each response is analysed with.
     inner_placement : Placement or None
         The inner design's alias structure and repeated runs (:func:`inner_placement`).
+    identifiability : Identifiability or None
+        Factors with no first-order effect, or redundant, over the study's poses and responses.
     """
 
     study: StudyFile
@@ -114,11 +117,17 @@ class ResolvedStudy:
     interactions: tuple[tuple[str, str], ...]
     analysis_plans: tuple[AnalysisPlan, ...] = ()
     inner_placement: Placement | None = None
+    identifiability: Identifiability | None = None
 
     @property
     def factor_names(self) -> tuple[str, ...]:
         """Display names of the factors."""
         return tuple(factor.name for factor in self.factors)
+
+    @property
+    def factor_labels(self) -> dict[str, str]:
+        """Per factor parameter, its display name, with the parameter in parentheses when they differ."""
+        return factor_labels(self.factors)
 
     def analysis_plan(self, response: str) -> AnalysisPlan:
         """The :class:`AnalysisPlan` of ``response``; raises :class:`RobotolError` listing the studied responses."""
@@ -163,7 +172,16 @@ def resolve_study(study: StudyFile) -> ResolvedStudy:
         interactions=interactions,
         analysis_plans=plans,
         inner_placement=inner_placement(study, inner),
+        identifiability=identifiability(robot, [factor.parameter for factor in factors], poses, responses),
     )
+
+
+def factor_labels(factors) -> dict[str, str]:
+    """Per factor parameter, its display name, with the parameter in parentheses when they differ."""
+    return {
+        factor.parameter: factor.name if factor.name == factor.parameter else f"{factor.name} ({factor.parameter})"
+        for factor in factors
+    }
 
 
 def _analysis_plan(study: StudyFile, inner: InnerDesign, response: str, default_estimator: str) -> AnalysisPlan:

@@ -25,6 +25,7 @@ from typing import Any
 import numpy as np
 
 from robotol.analysis import AnovaResult, Improvement, Prediction, ResponseTable
+from robotol.analysis.identifiability import Identifiability
 from robotol.atomic import write_text_atomic
 from robotol.design.assignment import Alias
 from robotol.errors import RobotolError, StudyFileError
@@ -280,6 +281,8 @@ class StudyResult:
         One per response and estimator.
     primary_estimator : str
         The estimator the analysis headline uses (``[analysis] estimator``).
+    identifiability : Identifiability or None
+        Factors with no first-order effect, or redundant, over the poses (None in results of older versions).
     """
 
     config: StudyConfig
@@ -296,6 +299,7 @@ class StudyResult:
     estimates: tuple[SNEstimate, ...]
     analyses: tuple[StudyAnalysis, ...]
     primary_estimator: str
+    identifiability: Identifiability | None = None
 
     @property
     def responses(self) -> tuple[str, ...]:

@@ -1,0 +1,144 @@
+"""Identifiability: toleranced parameters that, to first order, cannot move the response or only duplicate others.
+
+Over the study's poses, the first-order change of the response is ``J delta`` with J the stacked Jacobian columns
+of the toleranced parameters (all poses, every studied response). A column that is zero at every pose is a
+parameter with **no effect** (a tool frame's roll for the tool point); a column in the span of the others is
+**redundant**: its deviation is indistinguishable from a combination of theirs (a URDF joint origin's yaw and the
+zero offset of a joint turning about the same z axis). Columns are scaled to unit length first, so that the test
+does not depend on the units (radians against lengths).
+
+Public names: ``identifiability(robot, parameters, poses, responses) -> Identifiability``; ``Identifiability``;
+``RANK_TOLERANCE``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from robotol.design.factors import parameter_flat_indices
+from robotol.evaluate.poses import NominalPoses
+from robotol.evaluate.responses import check_response
+from robotol.kinematics import parameter_jacobian
+
+RANK_TOLERANCE = 1e-9
+"""Relative size below which a column norm, or a singular value of the scaled columns, counts as zero."""
+
+
+@dataclass(frozen=True)
+class Identifiability:
+    """Which toleranced parameters have no first-order effect, and which are redundant.
+
+    Attributes
+    ----------
+    parameters : tuple of str
+        The toleranced parameters examined.
+    responses : tuple of str
+        The responses whose Jacobians were stacked.
+    no_effect : tuple of str
+        Parameters whose column is zero at every pose.
+    redundant : tuple of tuple of str
+        Groups of linearly dependent parameters (each group in ``parameters`` order): a deviation of one moves
+        the response as a combination of the others' does.
+    rank : int
+        Rank of the scaled Jacobian over all poses.
+    """
+
+    parameters: tuple[str, ...]
+    responses: tuple[str, ...]
+    no_effect: tuple[str, ...]
+    redundant: tuple[tuple[str, ...], ...]
+    rank: int
+
+    @property
+    def flagged(self) -> tuple[str, ...]:
+        """Every parameter with no effect or redundant, in ``parameters`` order."""
+        marked = set(self.no_effect) | {name for group in self.redundant for name in group}
+        return tuple(name for name in self.parameters if name in marked)
+
+    def lines(self, labels: Mapping[str, str] | None = None) -> list[str]:
+        """One plain sentence per finding (empty when every parameter is identifiable); ``labels`` gives a display
+        name per parameter (default the parameter itself)."""
+        labels = labels or {}
+
+        def shown(names) -> str:
+            return ", ".join(labels.get(name, name) for name in names)
+
+        responses = " and ".join(self.responses)
+        text = []
+        if self.no_effect:
+            text.append(
+                f"No effect: {shown(self.no_effect)} cannot move the {responses} at any pose, to first order (not a "
+                "tolerance to widen: it does not matter)."
+            )
+        for group in self.redundant:
+            text.append(
+                f"Redundant to first order: {shown(group)} move the {responses} in linearly dependent ways over these "
+                "poses (a deviation of one is a combination of the others'; they cannot be told apart)."
+            )
+        return text
+
+
+def _dependent_groups(names: list[str], projector: np.ndarray) -> list[tuple[str, ...]]:
+    """Connected groups of the parameters that take part in a null combination (``projector`` onto the null
+    space, (F, F)): two are linked when one null combination involves both."""
+    involved = np.diag(projector) > RANK_TOLERANCE
+    linked = np.abs(projector) > 1e-6
+    groups, seen = [], set()
+    for start in np.flatnonzero(involved):
+        if start in seen:
+            continue
+        group, frontier = {int(start)}, [int(start)]
+        while frontier:
+            index = frontier.pop()
+            for other in np.flatnonzero(linked[index] & involved):
+                if int(other) not in group:
+                    group.add(int(other))
+                    frontier.append(int(other))
+        seen |= group
+        groups.append(tuple(names[index] for index in sorted(group)))
+    return groups
+
+
+def identifiability(
+    robot, parameters: Sequence[str], poses: NominalPoses, responses: Sequence[str] = ("position",)
+) -> Identifiability:
+    """First-order identifiability of ``parameters`` over ``poses`` for ``responses``.
+
+    Parameters
+    ----------
+    robot : Robot
+    parameters : sequence of str, length F
+        Toleranced parameter names (``robot.parameter_names()`` entries).
+    poses : NominalPoses
+    responses : sequence of {"position", "orientation"}
+        Orientation uses the small rotation vector, whose span equals that of any angle set's rates.
+    """
+    names = tuple(parameters)
+    responses = tuple(check_response(response, "geodesic")[0] for response in responses)
+    columns = parameter_flat_indices(robot, names)
+    jacobian = parameter_jacobian(robot, poses.joints)
+    blocks = [
+        np.asarray(jacobian.position if response == "position" else jacobian.rotation)[..., columns]
+        for response in responses
+    ]
+    matrix = np.concatenate([block.reshape(-1, len(names)) for block in blocks], axis=0)  # (3 P R, F)
+    norms = np.linalg.norm(matrix, axis=0)
+    largest = float(norms.max()) if norms.size else 0.0
+    effective = norms > RANK_TOLERANCE * max(largest, np.finfo(float).tiny)
+    no_effect = tuple(name for name, keep in zip(names, effective, strict=True) if not keep)
+    scaled = matrix[:, effective] / norms[effective]
+    kept = [name for name, keep in zip(names, effective, strict=True) if keep]
+    redundant: list[tuple[str, ...]] = []
+    rank = 0
+    if kept:
+        _, singular, right = np.linalg.svd(scaled, full_matrices=True)
+        rank = int(np.sum(singular > RANK_TOLERANCE * singular[0]))
+        null = right[rank:].T  # (F_kept, F_kept - rank): the combinations that move nothing
+        if null.size:
+            redundant = _dependent_groups(kept, null @ null.T)
+    return Identifiability(
+        parameters=names, responses=responses, no_effect=no_effect, redundant=tuple(redundant), rank=rank
+    )
