@@ -158,5 +158,9 @@ def test_rhino_position_study_ranks_theta4_first_and_widens_theta5(capsys, tmp_p
     assert data["ranking"]["most_significant_anova"] == "theta4"
     assert abs(data["sobol"]["total"]["theta5"]) < 1e-12  # theta5 cannot move the tool point
     assert data["ranking"]["anova_rank"]["theta5"] == 5 and data["ranking"]["sobol_rank"]["theta5"] == 5
-    assert data["tolerances"]["theta5"] == pytest.approx(0.2) and "theta5" in data["no_effect"] and "theta5" not in data["widenable"]
+    assert (
+        data["tolerances"]["theta5"] == pytest.approx(0.2)
+        and "theta5" in data["no_effect"]
+        and "theta5" not in data["widenable"]
+    )
     assert data["widening_limits"]["theta5"] is None  # no limit (JSON null for infinity)
