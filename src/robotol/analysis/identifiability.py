@@ -7,6 +7,10 @@ parameter with **no effect** (a tool frame's roll for the tool point); a column 
 zero offset of a joint turning about the same z axis). Columns are scaled to unit length first, so that the test
 does not depend on the units (radians against lengths).
 
+Parallel columns (duplicates) are found at any pose count. Longer dependencies are looked for only when the poses
+give at least as many equations (3 per pose and response) as there are distinct columns: with fewer, every set of
+factors is dependent by counting alone, which says nothing about the robot, and the result says so instead.
+
 Public names: ``identifiability(robot, parameters, poses, responses) -> Identifiability``; ``Identifiability``;
 ``RANK_TOLERANCE``.
 """
@@ -44,6 +48,10 @@ class Identifiability:
         the response as a combination of the others' does.
     rank : int
         Rank of the scaled Jacobian over all poses.
+    equations : int
+        Rows of the stacked Jacobian (3 per pose and response).
+    distinct : int
+        Columns with an effect that are not duplicates of one another.
     """
 
     parameters: tuple[str, ...]
@@ -51,6 +59,14 @@ class Identifiability:
     no_effect: tuple[str, ...]
     redundant: tuple[tuple[str, ...], ...]
     rank: int
+    equations: int = 0
+    distinct: int = 0
+
+    @property
+    def underdetermined(self) -> bool:
+        """True when the poses give fewer equations than there are distinct columns with an effect, so that
+        dependencies longer than duplicates were not looked for."""
+        return self.equations < self.distinct
 
     @property
     def flagged(self) -> tuple[str, ...]:
@@ -78,14 +94,17 @@ class Identifiability:
                 f"Redundant to first order: {shown(group)} move the {responses} in linearly dependent ways over these "
                 "poses (a deviation of one is a combination of the others'; they cannot be told apart)."
             )
+        if self.underdetermined:
+            text.append(
+                f"Redundancy beyond duplicates not checked: the poses give {self.equations} equations for "
+                f"{self.distinct} distinct factor effects; add poses for a full check."
+            )
         return text
 
 
-def _dependent_groups(names: list[str], projector: np.ndarray) -> list[tuple[str, ...]]:
-    """Connected groups of the parameters that take part in a null combination (``projector`` onto the null
-    space, (F, F)): two are linked when one null combination involves both."""
-    involved = np.diag(projector) > RANK_TOLERANCE
-    linked = np.abs(projector) > 1e-6
+def _dependent_groups(names: list[str], linked: np.ndarray, involved: np.ndarray) -> list[tuple[str, ...]]:
+    """Connected groups, in ``names`` order, of the ``involved`` (F,) parameters under the relation ``linked``
+    (F, F); a parameter linked to none is a group of one."""
     groups, seen = [], set()
     for start in np.flatnonzero(involved):
         if start in seen:
@@ -133,12 +152,32 @@ def identifiability(
     kept = [name for name, keep in zip(names, effective, strict=True) if keep]
     redundant: list[tuple[str, ...]] = []
     rank = 0
+    representatives: list[str] = []
     if kept:
-        _, singular, right = np.linalg.svd(scaled, full_matrices=True)
+        singular = np.linalg.svd(scaled, compute_uv=False)
         rank = int(np.sum(singular > RANK_TOLERANCE * singular[0]))
-        null = right[rank:].T  # (F_kept, F_kept - rank): the combinations that move nothing
-        if null.size:
-            redundant = _dependent_groups(kept, null @ null.T)
+        # Duplicates: unit columns equal up to sign.
+        parallel = np.abs(scaled.T @ scaled) > 1.0 - RANK_TOLERANCE
+        duplicates = _dependent_groups(kept, parallel, np.ones(len(kept), dtype=bool))
+        redundant = [group for group in duplicates if len(group) > 1]
+        representatives = [group[0] for group in duplicates]
+        if matrix.shape[0] >= len(representatives):
+            chosen = [kept.index(name) for name in representatives]
+            _, singular, right = np.linalg.svd(scaled[:, chosen], full_matrices=True)
+            distinct_rank = int(np.sum(singular > RANK_TOLERANCE * singular[0]))
+            null = right[distinct_rank:].T  # the combinations that move nothing
+            if null.size:
+                projector = null @ null.T
+                longer = _dependent_groups(
+                    representatives, np.abs(projector) > 1e-6, np.diag(projector) > RANK_TOLERANCE
+                )
+                redundant += [group for group in longer if len(group) > 1]
     return Identifiability(
-        parameters=names, responses=responses, no_effect=no_effect, redundant=tuple(redundant), rank=rank
+        parameters=names,
+        responses=responses,
+        no_effect=no_effect,
+        redundant=tuple(redundant),
+        rank=rank,
+        equations=int(matrix.shape[0]),
+        distinct=len(representatives),
     )

@@ -7,14 +7,15 @@ import argparse
 import numpy as np
 
 from robotol.cli._output import add_format_option, print_json
+from robotol.cli.robots import add_chain_options, load_cli_robot
 from robotol.errors import KinematicsError
-from robotol.kinematics import forward_kinematics, load_robot, rpy_angles
+from robotol.kinematics import forward_kinematics, rpy_angles
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``fk`` subcommand."""
     parser = subparsers.add_parser("fk", help="forward kinematics: the end-effector pose at given joint values")
-    parser.add_argument("robot", metavar="NAME", help="built-in robot name or path to a robot TOML file")
+    parser.add_argument("robot", metavar="NAME", help="built-in robot name, or path to a robot TOML or URDF file")
     parser.add_argument(
         "--joints-deg",
         dest="joints",
@@ -24,12 +25,17 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         required=True,
         help="joint values: degrees for revolute joints, the robot's length unit for prismatic joints",
     )
+    add_chain_options(parser)
     add_format_option(parser)
     parser.set_defaults(handler=_run)
 
 
+def _joint_label(robot, index: int) -> str:
+    return f"{index + 1} ({robot.joint_names[index]})" if robot.joint_names else str(index + 1)
+
+
 def _run(arguments: argparse.Namespace) -> int:
-    robot = load_robot(arguments.robot)
+    robot = load_cli_robot(arguments)
     values = np.array(arguments.joints, dtype=float)
     if values.shape != (robot.n_joints,):
         raise KinematicsError(
@@ -45,8 +51,8 @@ def _run(arguments: argparse.Namespace) -> int:
         if not robot.prismatic[index]:
             low, high = np.degrees(low), np.degrees(high)
         raise KinematicsError(
-            f"joint {index + 1} of robot {robot.name!r}: --joints-deg value {float(values[index])!r} is outside its "
-            f"limits [{low:.10g}, {high:.10g}] {unit}"
+            f"joint {_joint_label(robot, index)} of robot {robot.name!r}: --joints-deg value "
+            f"{float(values[index])!r} is outside its limits [{low:.10g}, {high:.10g}] {unit}"
         )
     pose = forward_kinematics(robot, joints)
     rpy_deg = np.degrees(rpy_angles(pose.rotation))

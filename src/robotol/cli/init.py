@@ -1,4 +1,5 @@
-"""``robotol init [--robot NAME] --out study.toml [--force]``: write a commented starter study file."""
+"""``robotol init [--robot NAME | --robot FILE.urdf [--base LINK --tip LINK]] --out study.toml [--force]``: write a
+commented starter study file."""
 
 from __future__ import annotations
 
@@ -7,9 +8,11 @@ import os
 from pathlib import Path
 
 from robotol.atomic import write_text_atomic
+from robotol.cli.robots import add_chain_options
 from robotol.errors import OutputError
+from robotol.kinematics.robot_file import is_urdf_path
 from robotol.study import starter_study
-from robotol.study.starter import report_directory_name
+from robotol.study.starter import report_directory_name, starter_urdf_study
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -17,9 +20,16 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser(
         "init",
         help="write a commented starter study file that validates and runs",
-        description="Write a commented starter study file for a built-in robot (see robotol robots list).",
+        description="Write a commented starter study file for a built-in robot (see robotol robots list), or for "
+        "the chain of a URDF file with joint-placement factors.",
     )
-    parser.add_argument("--robot", default="planar2", metavar="NAME", help="built-in robot (default: planar2)")
+    parser.add_argument(
+        "--robot",
+        default="planar2",
+        metavar="NAME",
+        help="built-in robot (default: planar2), or a URDF file (FILE.urdf)",
+    )
+    add_chain_options(parser)
     parser.add_argument(
         "--out",
         required=True,
@@ -57,7 +67,20 @@ def init_command(arguments: argparse.Namespace) -> int:
     target = _study_path(arguments.out)
     if target.exists() and not arguments.force:
         raise OutputError(f"{target}: already exists (use --force to overwrite it)")
-    text = starter_study(arguments.robot, file_name=target.name)
+    if is_urdf_path(arguments.robot):
+        # The study file names the URDF relative to itself, so that both can move together.
+        reference = Path(os.path.relpath(Path(arguments.robot).resolve(), target.resolve().parent)).as_posix()
+        text = starter_urdf_study(
+            arguments.robot,
+            reference=reference,
+            base_link=arguments.base,
+            tip_link=arguments.tip,
+            file_name=target.name,
+        )
+    else:
+        if arguments.base is not None or arguments.tip is not None:
+            raise OutputError(f"--base and --tip apply to a URDF robot (--robot FILE.urdf); got {arguments.robot}")
+        text = starter_study(arguments.robot, file_name=target.name)
     write_text_atomic(target, text)
     print(f"wrote {target} (robot {arguments.robot}); next: robotol validate {target}, then")
     print(f"  robotol run {target} --out {report_directory_name(target.name)}")

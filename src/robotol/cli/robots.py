@@ -1,4 +1,5 @@
-"""``robotol robots list`` and ``robotol robots show NAME``: the built-in robots and their DH tables."""
+"""``robotol robots list`` and ``robotol robots show NAME``: the built-in robots and their DH tables; ``robotol
+robots show FILE.urdf [--base LINK --tip LINK]``: a URDF chain's joints, placements, axes and limits."""
 
 from __future__ import annotations
 
@@ -19,11 +20,23 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     listing = actions.add_parser("list", help="list the built-in robots")
     add_format_option(listing)
     listing.set_defaults(handler=_list)
-    show = actions.add_parser("show", help="show a robot's DH table with units and source")
-    show.add_argument("robot", metavar="NAME", help="built-in robot name or path to a robot TOML file")
+    show = actions.add_parser("show", help="show a robot's DH table or URDF chain with units and source")
+    show.add_argument("robot", metavar="NAME", help="built-in robot name, or path to a robot TOML or URDF file")
+    add_chain_options(show)
     add_format_option(show)
     show.set_defaults(handler=_show)
     parser.set_defaults(handler=_missing_action)
+
+
+def add_chain_options(parser: argparse.ArgumentParser) -> None:
+    """The ``--base`` and ``--tip`` links choosing a URDF file's chain."""
+    parser.add_argument("--base", metavar="LINK", help="URDF: the chain's base link (default: the root link)")
+    parser.add_argument("--tip", metavar="LINK", help="URDF: the chain's tip link (default: the single leaf link)")
+
+
+def load_cli_robot(arguments: argparse.Namespace) -> Robot:
+    """The robot named by ``arguments.robot``, with ``--base`` / ``--tip`` for a URDF file."""
+    return load_robot(arguments.robot, base_link=arguments.base, tip_link=arguments.tip)
 
 
 def _missing_action(arguments: argparse.Namespace) -> int:
@@ -88,8 +101,85 @@ def _link_records(robot: Robot) -> list[dict[str, Any]]:
     return records
 
 
+def _urdf_records(robot: Robot) -> list[dict[str, Any]]:
+    records = []
+    for name, joint_type, row, axis, limits in zip(
+        robot.joint_names, robot.joint_types, robot.dh, robot.axes, robot.joint_limits, strict=True
+    ):
+        record: dict[str, Any] = {
+            "joint": name,
+            "type": joint_type,
+            "xyz": [float(value) for value in row[0:3]],
+            "rpy_deg": [float(value) for value in np.degrees(row[3:6])],
+            "axis": [float(value) for value in axis],
+        }
+        if joint_type == "revolute":
+            record["limits_deg"] = [float(value) for value in np.degrees(limits)]
+        else:
+            record["limits"] = [float(value) for value in limits]
+        records.append(record)
+    return records
+
+
+def _show_urdf(robot: Robot, arguments: argparse.Namespace) -> int:
+    joints = _urdf_records(robot)
+    if arguments.format == "json":
+        print_json(
+            {
+                "name": robot.name,
+                "description": robot.description,
+                "source": robot.source,
+                "convention": robot.convention,
+                "length_unit": robot.length_unit,
+                "joints": joints,
+                "parameters": list(robot.parameter_names()),
+                "base": robot.base.tolist(),
+                "tool": robot.tool.tolist(),
+            }
+        )
+        return 0
+    unit = robot.length_unit
+    rows = [("joint", "type", f"xyz ({unit})", "rpy (deg)", "axis", "limits")]
+    for joint in joints:
+        if joint["type"] == "revolute":
+            limits = "[{}, {}] deg".format(*(_number(value) for value in joint["limits_deg"]))
+        else:
+            limits = "[{}, {}] {}".format(*(_number(value) for value in joint["limits"]), unit)
+        rows.append(
+            (
+                joint["joint"],
+                joint["type"],
+                " ".join(_number(value) for value in joint["xyz"]),
+                " ".join(_number(value) for value in joint["rpy_deg"]),
+                " ".join(_number(value) for value in joint["axis"]),
+                limits,
+            )
+        )
+    lines = [
+        f"robot: {robot.name}",
+        f"description: {robot.description}",
+        "convention: URDF chain: T_i = Trans(xyz) Rz(yaw) Ry(pitch) Rx(roll) Rot(axis, q_i) (fixed joints merged)",
+        f"length unit: {unit}; angles in degrees",
+        f"source: {robot.source}",
+        "",
+        _table(rows),
+    ]
+    if not np.array_equal(robot.tool, np.eye(4)):
+        rows_text = "; ".join(" ".join(_number(value) for value in row) for row in robot.tool)
+        lines.append(f"tool (4x4 rows, {unit}; fixed joints after the last moving one): {rows_text}")
+    example = robot.joint_names[0]
+    lines.append(
+        f"factors: <joint>.x .y .z (length) .roll_deg .pitch_deg .yaw_deg .offset_deg .axis_a_deg .axis_b_deg "
+        f"(prismatic: .offset), e.g. {example}.offset_deg; base.* and tool.* (x y z roll_deg pitch_deg yaw_deg)"
+    )
+    print("\n".join(lines))
+    return 0
+
+
 def _show(arguments: argparse.Namespace) -> int:
-    robot = load_robot(arguments.robot)
+    robot = load_cli_robot(arguments)
+    if robot.convention == "urdf":
+        return _show_urdf(robot, arguments)
     links = _link_records(robot)
     if arguments.format == "json":
         print_json(

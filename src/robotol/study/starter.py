@@ -1,19 +1,21 @@
 """The commented starter study that ``robotol init`` writes: valid, runnable, and a tour of the schema.
 
 Public names: ``starter_study(robot_name="planar2", *, file_name="study.toml") -> str``,
+``starter_urdf_study(urdf, *, reference, base_link=None, tip_link=None, file_name="study.toml") -> str``,
 ``report_directory_name(file_name) -> str``.
 """
 
 from __future__ import annotations
 
+from os import PathLike
 from pathlib import PurePath
 
-from robotol.kinematics import load_robot
+from robotol.kinematics import load_robot, load_urdf, read_urdf
 
 _HEADER = """\
 # A robotol study file (schema_version 1). Run it with:  robotol run {file} --out {report}
 # Check it with:  robotol validate {file}      The schema, key by key: docs/study-files.md
-# Units are in the keys: *_deg are degrees; lengths (tolerances of d/a, positions) are in the robot's
+# Units are in the keys: *_deg are degrees; lengths (length tolerances, positions) are in the robot's
 # length unit ({unit} for {robot}).
 schema_version = 1
 
@@ -22,18 +24,32 @@ name = "{name}"
 description = "Which joint tolerances of the {robot} matter for its position accuracy?"
 
 [robot]
-builtin = "{robot}"            # a built-in robot (robotol robots list); or file = "my_arm.toml" (relative to
-                               # this file); or an inline robot table: [robot.inline] with the robot-file keys
-
+{robot_section}
 # Nominal poses: joint values (degrees for revolute joints, {unit} for prismatic ones), or a Cartesian target
 # solved by inverse kinematics: position = [x, y, z] ({unit}) with optional rpy_deg = [roll, pitch, yaw].
 """
 
+_BUILTIN_ROBOT = """\
+builtin = "{robot}"            # a built-in robot (robotol robots list); or file = "my_arm.toml" (relative to
+                               # this file); or an inline robot table: [robot.inline] with the robot-file keys;
+                               # or urdf = "arm.urdf" with base_link and tip_link (docs/urdf.md)
+"""
+
+_URDF_ROBOT = """\
+urdf = "{reference}"   # a URDF file, relative to this file (docs/urdf.md); xacro must be expanded first
+base_link = "{base}"       # the chain from this link ...
+tip_link = "{tip}"         # ... to this one (robotol robots show {reference} lists its joints)
+length_unit = "m"          # the study's length unit; the URDF's metres are converted
+# tool = {{ xyz = [0.0, 0.0, 0.1], rpy_deg = [0.0, 0.0, 0.0] }}   # an optional tool after tip_link
+"""
+
 _FACTOR = """
 [[factors]]
-parameter = "{parameter}"            # theta<i>, d<i>, a<i> or alpha<i> of link i
+parameter = "{parameter}"            # {comment}
 {key} = [{tight}, {loose}]   # candidate tolerances ({unit}), tightest first (required)
 """
+_DH_COMMENT = "theta<i>, d<i>, a<i> or alpha<i> of link i"
+_URDF_COMMENT = "<joint>.x/.y/.z/.roll_deg/.pitch_deg/.yaw_deg/.offset_deg, base.*, tool.*"
 
 _TAIL = """
 [design.inner]
@@ -105,11 +121,121 @@ def starter_study(robot_name: str = "planar2", *, file_name: str = "study.toml")
         If ``robot_name`` is not a built-in robot.
     """
     robot = load_robot(robot_name)
-    unit = robot.length_unit
-    name = f"{robot.name}-tolerances"
-    text = _HEADER.format(
-        file=file_name, report=report_directory_name(file_name), name=name, robot=robot.name, unit=unit
+    text = _header(robot, file_name, _BUILTIN_ROBOT.format(robot=robot.name)) + _poses(robot)
+    length_scale = max(float(abs(robot.dh[:, 1:3]).max()), 1e-9)
+    factors = 0
+    for joint, kind in enumerate(robot.joint_types):
+        factors += 1
+        if kind == "revolute":
+            text += _FACTOR.format(
+                parameter=f"theta{joint + 1}",
+                comment=_DH_COMMENT,
+                key="tolerances_deg",
+                tight=0.05,
+                loose=0.1,
+                unit="deg",
+            )
+        else:
+            text += _length_factor(f"d{joint + 1}", length_scale * 1e-4, robot.length_unit, _DH_COMMENT)
+    if robot.n_joints <= 3:
+        # A small arm: its link lengths are factors too (as in the paper's two-link study).
+        for joint in range(robot.n_joints):
+            length = float(robot.dh[joint, 2])
+            if length != 0.0:
+                factors += 1
+                text += _length_factor(f"a{joint + 1}", abs(length) * 1.5e-3, robot.length_unit, _DH_COMMENT)
+    return text + _tail(factors, robot.length_unit)
+
+
+def starter_urdf_study(
+    urdf: str | PathLike[str],
+    *,
+    reference: str,
+    base_link: str | None = None,
+    tip_link: str | None = None,
+    file_name: str = "study.toml",
+) -> str:
+    """A commented study file for the chain of a URDF file that validates and runs.
+
+    Its factors are joint-placement parameters: every joint's zero offset (0.05 / 0.10 deg, prismatic ones in
+    the length unit) and, per joint, the largest component of its origin translation (the link length it
+    carries, 0.15 % / 0.3 % of it), in an orthogonal array that holds them.
+
+    Parameters
+    ----------
+    urdf : path
+        The URDF file, read now to list the joints.
+    reference : str
+        The path written into the study file (relative to the study file's directory).
+    base_link, tip_link : str, optional
+        The chain (defaults as in :func:`robotol.kinematics.urdf.robot_from_urdf`).
+    """
+    robot = load_urdf(urdf, base_link=base_link, tip_link=tip_link)
+    chain = read_urdf(urdf).chain(base_link, tip_link)
+    section = _URDF_ROBOT.format(reference=reference, base=chain[0].parent, tip=chain[-1].child)
+    text = _header(robot, file_name, section) + _poses(robot)
+    length_scale = max(float(abs(robot.lengths).max()), 1e-9)
+    factors = 0
+    for joint, (name, kind) in enumerate(zip(robot.joint_names, robot.joint_types, strict=True)):
+        factors += 1
+        if kind == "revolute":
+            text += _FACTOR.format(
+                parameter=f"{name}.offset_deg",
+                comment=_URDF_COMMENT,
+                key="tolerances_deg",
+                tight=0.05,
+                loose=0.1,
+                unit="deg",
+            )
+        else:
+            text += _length_factor(f"{name}.offset", length_scale * 1e-4, robot.length_unit, _URDF_COMMENT)
+        translation = robot.lengths[joint]
+        axis = int(abs(translation).argmax())
+        if abs(translation[axis]) > 1e-9 * length_scale and factors < _MAX_STARTER_FACTORS:
+            factors += 1
+            parameter = f"{name}.{'xyz'[axis]}"
+            text += _length_factor(parameter, abs(float(translation[axis])) * 1.5e-3, robot.length_unit, _URDF_COMMENT)
+    return text + _tail(factors, robot.length_unit)
+
+
+_MAX_STARTER_FACTORS = 31
+"""The largest two-level catalogue array used by the starter, L32, holds 31 factors."""
+
+
+def _header(robot, file_name: str, robot_section: str) -> str:
+    return _HEADER.format(
+        file=file_name,
+        report=report_directory_name(file_name),
+        name=f"{robot.name}-tolerances",
+        robot=robot.name,
+        unit=robot.length_unit,
+        robot_section=robot_section,
     )
+
+
+def _length_factor(parameter: str, size: float, unit: str, comment: str) -> str:
+    tight = float(f"{size:.2g}")
+    return _FACTOR.format(
+        parameter=parameter,
+        comment=comment,
+        key="tolerances",
+        tight=_format(tight),
+        loose=_format(2 * tight),
+        unit=unit,
+    )
+
+
+def _tail(factors: int, unit: str) -> str:
+    inner = "full-factorial" if factors <= 4 else "L16" if factors <= 15 else "L32"
+    columns_line = ""
+    if inner != "full-factorial":
+        columns_line = "# columns = [1, 2, ...]   # optional: the 1-based column of each factor\n"
+    return _TAIL.format(inner=inner, columns_line=columns_line, unit=unit)
+
+
+def _poses(robot) -> str:
+    """Two poses inside the joint limits: zero (or the middle of the range), and 30 deg (or three quarters)."""
+    text = ""
     limits = robot.joint_limits
     first, second = [], []
     for joint, kind in enumerate(robot.joint_types):
@@ -124,36 +250,4 @@ def starter_study(robot_name: str = "planar2", *, file_name: str = "study.toml")
     for index, joints in enumerate((first, second), start=1):
         values = ", ".join(_format(value) for value in joints)
         text += f'\n[[poses]]\nname = "pose{index}"\njoints_deg = [{values}]\n'
-    length_scale = max(float(abs(robot.dh[:, 1:3]).max()), 1e-9)
-    factors = 0
-    for joint, kind in enumerate(robot.joint_types):
-        factors += 1
-        if kind == "revolute":
-            text += _FACTOR.format(
-                parameter=f"theta{joint + 1}", key="tolerances_deg", tight=0.05, loose=0.1, unit="deg"
-            )
-        else:
-            tight = float(f"{length_scale * 1e-4:.2g}")
-            text += _FACTOR.format(
-                parameter=f"d{joint + 1}", key="tolerances", tight=_format(tight), loose=_format(2 * tight), unit=unit
-            )
-    if robot.n_joints <= 3:
-        # A small arm: its link lengths are factors too (as in the paper's two-link study).
-        for joint in range(robot.n_joints):
-            length = float(robot.dh[joint, 2])
-            if length != 0.0:
-                factors += 1
-                tight = float(f"{abs(length) * 1.5e-3:.2g}")
-                text += _FACTOR.format(
-                    parameter=f"a{joint + 1}",
-                    key="tolerances",
-                    tight=_format(tight),
-                    loose=_format(2 * tight),
-                    unit=unit,
-                )
-    inner = "full-factorial" if factors <= 4 else "L16"
-    columns_line = ""
-    if inner != "full-factorial":
-        columns_line = "# columns = [1, 2, ...]   # optional: the 1-based column of each factor\n"
-    text += _TAIL.format(inner=inner, columns_line=columns_line, unit=unit)
     return text
