@@ -170,19 +170,88 @@ def urdf_steps(robot: Robot, parameters: np.ndarray):
             yield origin, placement, axis, None, axis * value[..., np.newaxis]
 
 
-def _urdf_chain_end(robot: Robot, parameters: np.ndarray, base: np.ndarray) -> tuple[np.ndarray, ...]:
-    """The frame ``(c0, c1, c2, p)``, each (3, m), after the last URDF joint, for parameters (m, n, 9)."""
-    m = parameters.shape[0]
-    rotation = np.broadcast_to(base[..., :3, :3], (m, 3, 3))
-    position = np.broadcast_to(base[..., :3, 3], (m, 3))
-    for origin, placement, _, motion_rotation, motion_translation in urdf_steps(robot, parameters):
-        position = position + (rotation @ origin[..., np.newaxis])[..., 0]
-        rotation = rotation @ placement
-        if motion_rotation is None:
-            position = position + (rotation @ motion_translation[..., np.newaxis])[..., 0]
+_ROTATED_PAIR = {0: (1, 2), 1: (2, 0), 2: (0, 1)}
+"""The frame columns a rotation about coordinate axis k changes, in the order (i, j) with (i, j, k) cyclic."""
+
+
+def _coordinate_axis(axis: np.ndarray) -> tuple[int, float] | None:
+    """``(k, sign)`` when ``axis`` is ``sign * e_k`` exactly, else None."""
+    nonzero = np.flatnonzero(axis)
+    if nonzero.size == 1 and abs(axis[nonzero[0]]) == 1.0:
+        return int(nonzero[0]), float(axis[nonzero[0]])
+    return None
+
+
+class _Frame:
+    """The frame columns ``c`` (three (3, m) arrays) and origin ``p`` (3, m), updated in place with two scratch
+    arrays: the URDF chain's hot loop, written like the DH one in :func:`_chain_end`."""
+
+    def __init__(self, base: np.ndarray, m: int) -> None:
+        if base.ndim == 2:
+            columns = [np.repeat(base[:3, column, None], m, axis=1) for column in range(4)]
         else:
-            rotation = rotation @ motion_rotation
-    return (*(rotation[:, :, j].T for j in range(3)), position.T)
+            columns = [np.ascontiguousarray(base[:, :3, column].T) for column in range(4)]
+        self.c, self.p = columns[:3], columns[3]
+        self.spare, self.scratch = np.empty((3, m)), np.empty((3, m))
+
+    def translate(self, k: int, amount: np.ndarray) -> None:
+        self.p += np.multiply(self.c[k], amount, out=self.scratch)
+
+    def rotate(self, k: int, angle: np.ndarray) -> None:
+        """Right-multiply by the rotation about the frame's own axis k by ``angle`` (m,)."""
+        cos, sin = cos_sin(angle)
+        i, j = _ROTATED_PAIR[k]
+        first, second, new = self.c[i], self.c[j], self.spare
+        np.multiply(first, cos, out=new)
+        new += np.multiply(second, sin, out=self.scratch)
+        second *= cos
+        second -= np.multiply(first, sin, out=self.scratch)
+        self.c[i], self.spare = new, first
+
+    def apply(self, rotation: np.ndarray) -> None:
+        """Right-multiply by per-sample rotations (m, 3, 3)."""
+        self.c = [sum(self.c[k] * rotation[:, k, j] for k in range(3)) for j in range(3)]
+
+    def columns(self) -> tuple[np.ndarray, ...]:
+        return (*self.c, self.p)
+
+
+def _urdf_chain_end(robot: Robot, parameters: np.ndarray, base: np.ndarray) -> tuple[np.ndarray, ...]:
+    """The frame ``(c0, c1, c2, p)``, each (3, m), after the last URDF joint, for parameters (m, n, 9).
+
+    Each joint is ``Trans(x, y, z) Rz(yaw) Ry(pitch) Rx(roll)`` and its motion, applied as elementary steps on
+    the frame columns; a step whose parameter is zero for the whole chunk (a zero origin component without
+    deviations, the usual case) is skipped, and a motion about a coordinate axis without tilt is one more
+    elementary rotation.
+    """
+    m, n = parameters.shape[:2]
+    table = np.ascontiguousarray(np.moveaxis(parameters, 0, -1))  # (n, 9, m): one contiguous row per parameter
+    frame = _Frame(base, m)
+    for joint in range(n):
+        x, y, z, roll, pitch, yaw, value, tilt_a, tilt_b = table[joint]
+        for k, amount in enumerate((x, y, z)):
+            if amount.any():
+                frame.translate(k, amount)
+        for k, angle in ((2, yaw), (1, pitch), (0, roll)):
+            if angle.any():
+                frame.rotate(k, angle)
+        coordinate = _coordinate_axis(robot.axes[joint])
+        prismatic = robot.joint_types[joint] == "prismatic"
+        if coordinate is not None and not tilt_a.any() and not tilt_b.any():
+            k, sign = coordinate
+            signed = value if sign > 0.0 else -value
+            if prismatic:
+                frame.translate(k, signed)
+            else:
+                frame.rotate(k, signed)
+            continue
+        axis = tilted_axes(robot.axes[joint], tilt_a, tilt_b)  # (m, 3)
+        if prismatic:
+            for k in range(3):
+                frame.translate(k, axis[:, k] * value)
+        else:
+            frame.apply(axis_rotations(axis, value))
+    return frame.columns()
 
 
 def chain_frames(robot: Robot, parameters: np.ndarray):
