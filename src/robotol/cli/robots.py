@@ -80,6 +80,26 @@ def _table(rows: list[tuple[str, ...]]) -> str:
     return "\n".join(lines)
 
 
+def _limits_record(joint_type: str, limits: np.ndarray) -> dict[str, list[float]]:
+    if joint_type == "revolute":
+        return {"limits_deg": [float(value) for value in np.degrees(limits)]}
+    return {"limits": [float(value) for value in limits]}
+
+
+def _described(robot: Robot, **fields: Any) -> dict[str, Any]:
+    """The JSON of ``robots show``: the robot's description, then ``fields``, then its base and tool."""
+    return {
+        "name": robot.name,
+        "description": robot.description,
+        "source": robot.source,
+        "convention": robot.convention,
+        "length_unit": robot.length_unit,
+        **fields,
+        "base": robot.base.tolist(),
+        "tool": robot.tool.tolist(),
+    }
+
+
 def _link_records(robot: Robot) -> list[dict[str, Any]]:
     records = []
     for index, (joint_type, row, limits) in enumerate(
@@ -93,10 +113,7 @@ def _link_records(robot: Robot) -> list[dict[str, Any]]:
             "a": float(row[2]),
             "alpha_deg": float(np.degrees(row[3])),
         }
-        if joint_type == "revolute":
-            record["limits_deg"] = [float(value) for value in np.degrees(limits)]
-        else:
-            record["limits"] = [float(value) for value in limits]
+        record.update(_limits_record(joint_type, limits))
         records.append(record)
     return records
 
@@ -113,10 +130,7 @@ def _urdf_records(robot: Robot) -> list[dict[str, Any]]:
             "rpy_deg": [float(value) for value in np.degrees(row[3:6])],
             "axis": [float(value) for value in axis],
         }
-        if joint_type == "revolute":
-            record["limits_deg"] = [float(value) for value in np.degrees(limits)]
-        else:
-            record["limits"] = [float(value) for value in limits]
+        record.update(_limits_record(joint_type, limits))
         records.append(record)
     return records
 
@@ -124,19 +138,7 @@ def _urdf_records(robot: Robot) -> list[dict[str, Any]]:
 def _show_urdf(robot: Robot, arguments: argparse.Namespace) -> int:
     joints = _urdf_records(robot)
     if arguments.format == "json":
-        print_json(
-            {
-                "name": robot.name,
-                "description": robot.description,
-                "source": robot.source,
-                "convention": robot.convention,
-                "length_unit": robot.length_unit,
-                "joints": joints,
-                "parameters": list(robot.parameter_names()),
-                "base": robot.base.tolist(),
-                "tool": robot.tool.tolist(),
-            }
-        )
+        print_json(_described(robot, joints=joints, parameters=list(robot.parameter_names())))
         return 0
     unit = robot.length_unit
     rows = [("joint", "type", f"xyz ({unit})", "rpy (deg)", "axis", "limits")]
@@ -182,18 +184,7 @@ def _show(arguments: argparse.Namespace) -> int:
         return _show_urdf(robot, arguments)
     links = _link_records(robot)
     if arguments.format == "json":
-        print_json(
-            {
-                "name": robot.name,
-                "description": robot.description,
-                "source": robot.source,
-                "convention": robot.convention,
-                "length_unit": robot.length_unit,
-                "links": links,
-                "base": robot.base.tolist(),
-                "tool": robot.tool.tolist(),
-            }
-        )
+        print_json(_described(robot, links=links))
         return 0
     unit = robot.length_unit
     previous = "(i-1)" if robot.convention == "modified" else ""

@@ -126,17 +126,8 @@ def starter_study(robot_name: str = "planar2", *, file_name: str = "study.toml")
     factors = 0
     for joint, kind in enumerate(robot.joint_types):
         factors += 1
-        if kind == "revolute":
-            text += _FACTOR.format(
-                parameter=f"theta{joint + 1}",
-                comment=_DH_COMMENT,
-                key="tolerances_deg",
-                tight=0.05,
-                loose=0.1,
-                unit="deg",
-            )
-        else:
-            text += _length_factor(f"d{joint + 1}", length_scale * 1e-4, robot.length_unit, _DH_COMMENT)
+        parameter = f"theta{joint + 1}" if kind == "revolute" else f"d{joint + 1}"
+        text += _joint_factor(parameter, kind, length_scale, robot.length_unit, _DH_COMMENT)
     if robot.n_joints <= 3:
         # A small arm: its link lengths are factors too (as in the paper's two-link study).
         for joint in range(robot.n_joints):
@@ -178,17 +169,8 @@ def starter_urdf_study(
     factors = 0
     for joint, (name, kind) in enumerate(zip(robot.joint_names, robot.joint_types, strict=True)):
         factors += 1
-        if kind == "revolute":
-            text += _FACTOR.format(
-                parameter=f"{name}.offset_deg",
-                comment=_URDF_COMMENT,
-                key="tolerances_deg",
-                tight=0.05,
-                loose=0.1,
-                unit="deg",
-            )
-        else:
-            text += _length_factor(f"{name}.offset", length_scale * 1e-4, robot.length_unit, _URDF_COMMENT)
+        parameter = f"{name}.offset_deg" if kind == "revolute" else f"{name}.offset"
+        text += _joint_factor(parameter, kind, length_scale, robot.length_unit, _URDF_COMMENT)
         translation = robot.lengths[joint]
         axis = int(abs(translation).argmax())
         if abs(translation[axis]) > 1e-9 * length_scale and factors < _MAX_STARTER_FACTORS:
@@ -211,6 +193,16 @@ def _header(robot, file_name: str, robot_section: str) -> str:
         unit=robot.length_unit,
         robot_section=robot_section,
     )
+
+
+def _joint_factor(parameter: str, kind: str, length_scale: float, unit: str, comment: str) -> str:
+    """The factor of a joint variable's zero: 0.05 / 0.10 deg for a revolute joint, 1e-4 of the arm's largest
+    length for a prismatic one."""
+    if kind == "revolute":
+        return _FACTOR.format(
+            parameter=parameter, comment=comment, key="tolerances_deg", tight=0.05, loose=0.1, unit="deg"
+        )
+    return _length_factor(parameter, length_scale * 1e-4, unit, comment)
 
 
 def _length_factor(parameter: str, size: float, unit: str, comment: str) -> str:
