@@ -9,7 +9,7 @@ import pytest
 from robotol.design import tolerance_cases
 from robotol.errors import StudyFileError
 from robotol.evaluate import analytic_estimate, joint_poses, montecarlo_estimate
-from robotol.kinematics import load_robot, load_urdf
+from robotol.kinematics import forward_kinematics, load_robot, load_urdf
 from robotol.kinematics.robot import parameter_is_angle
 from robotol.study import load_study
 from robotol.study.optimize_section import optimize_study
@@ -139,3 +139,23 @@ def test_base_and_tool_factors_on_a_dh_robot(tmp_path):
     resolved = load_study(_config(tmp_path, factors, robot='builtin = "ur5"'))
     assert [factor.parameter for factor in resolved.factors] == ["theta2", "base.z", "tool.yaw_deg"]
     assert resolved.identifiability.no_effect == ("tool.yaw_deg",)
+
+
+def test_study_tool_and_length_unit_apply_to_the_urdf_chain(tmp_path):
+    robot = (
+        f'urdf = "{UR5}"\nbase_link = "base_link"\ntip_link = "tool0"\nlength_unit = "mm"\n'
+        "tool = { xyz = [0.0, 0.0, 120.0], rpy_deg = [90.0, 0.0, 0.0] }"
+    )
+    resolved = load_study(_config(tmp_path, _factor("elbow_joint.z", [0.05, 0.1]), robot=robot))
+    plain = load_urdf(UR5, base_link="base_link", tip_link="tool0", length_unit="mm")
+    joints = np.radians(POSES_DEG)
+    with_tool = forward_kinematics(resolved.robot, joints)
+    flange = forward_kinematics(plain, joints)
+    # 120 mm along the flange's z axis; the tool turned 90 deg about that axis (phi of Rz(phi) Ry(Gamma) Rx(psi)).
+    np.testing.assert_allclose(with_tool.position, flange.position + 120.0 * flange.rotation[..., :, 2], atol=1e-9)
+    np.testing.assert_allclose(with_tool.rotation[..., :, 0], flange.rotation[..., :, 1], atol=1e-12)
+
+
+def test_a_builtin_robot_takes_no_urdf_keys(tmp_path):
+    with pytest.raises(StudyFileError, match=r"robot\.length_unit: applies to a URDF robot"):
+        load_study(_config(tmp_path, _factor("theta2", [0.01, 0.02]), robot='builtin = "ur5"\nlength_unit = "mm"'))
