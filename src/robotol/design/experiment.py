@@ -67,7 +67,7 @@ class CrossedExperiment:
     noise : NoisePlan
         The outer array; ``noise.factors == F``.
     parameter_indices : ndarray (F,)
-        Indices into ``robot.dh.reshape(-1)`` of the toleranced parameters. Read-only.
+        Indices into the flat vector of ``robot.parameter_names()`` of the toleranced parameters. Read-only.
     """
 
     robot: object

@@ -13,14 +13,14 @@ DEFAULT_MEMORY_BYTES = 64 * 2**20
 """Default working-memory budget of one chunk (64 MiB)."""
 
 
-def bytes_per_evaluation(n_joints: int) -> int:
+def bytes_per_evaluation(n_joints: int, parameters_per_joint: int = 4) -> int:
     """Rough working memory of one forward-kinematics evaluation and its error (bytes).
 
-    The deviations and link parameters (about 2 x 4n floats; a URDF chain has 9 per joint), the frame columns
-    and their temporaries (about 48
-    floats per link step, a few alive at once), the output pose (12) and the metric's temporaries (about 24).
+    The deviations and link parameters (2 x k n floats, k = 4 per DH link, 9 per URDF joint), the frame columns
+    and their temporaries (about 48 floats per link step, a few alive at once), the output pose (12) and the
+    metric's temporaries (about 24).
     """
-    return 8 * (8 * n_joints + 4 * 48 + 12 + 24)
+    return 8 * (2 * parameters_per_joint * n_joints + 4 * 48 + 12 + 24)
 
 
 def check_memory(memory_bytes: int) -> int:

@@ -20,7 +20,8 @@ Public names
 ``montecarlo_estimate(robot, cases, poses, *, samples=10_000, distribution="normal", k=1.0, seed=0,
 common_random_numbers=True, response="position", orientation_metric="rpy", confidence=0.95,
 memory_bytes=..., chunk_samples=None, progress=None) -> MonteCarloEstimate``; ``BLOCK_SAMPLES``;
-``chunk_plan(cases, poses, n_joints, memory_bytes, chunk_samples=None) -> (samples per chunk, cases per group)``.
+``chunk_plan(cases, poses, n_joints, memory_bytes, chunk_samples=None, *, parameters_per_joint=4) -> (samples per
+chunk, cases per group)``.
 """
 
 from __future__ import annotations
@@ -47,14 +48,20 @@ BLOCK_SAMPLES = 4096
 
 
 def chunk_plan(
-    cases: int, poses: int, n_joints: int, memory_bytes: int, chunk_samples: int | None = None
+    cases: int,
+    poses: int,
+    n_joints: int,
+    memory_bytes: int,
+    chunk_samples: int | None = None,
+    *,
+    parameters_per_joint: int = 4,
 ) -> tuple[int, int]:
     """Samples per chunk (a multiple of :data:`BLOCK_SAMPLES`) and cases evaluated together.
 
     With ``chunk_samples`` given it is rounded up to whole blocks and all cases are evaluated together; otherwise
     both follow the memory budget (cases are split into groups only when one block of all cases exceeds it).
     """
-    per_evaluation = bytes_per_evaluation(n_joints) * poses
+    per_evaluation = bytes_per_evaluation(n_joints, parameters_per_joint) * poses
     if chunk_samples is not None:
         if not isinstance(chunk_samples, int | np.integer) or chunk_samples < 1:
             raise RobotolError(f"chunk_samples must be a positive integer; got {chunk_samples!r}")
@@ -146,7 +153,14 @@ def montecarlo_estimate(
     tolerances = np.asarray(cases.tolerances)
     case_count, factors = tolerances.shape
     indices = parameter_flat_indices(robot, cases.parameters)
-    per_chunk, group = chunk_plan(case_count, poses.count, robot.n_joints, memory_bytes, chunk_samples)
+    per_chunk, group = chunk_plan(
+        case_count,
+        poses.count,
+        robot.n_joints,
+        memory_bytes,
+        chunk_samples,
+        parameters_per_joint=len(robot.parameter_kinds),
+    )
     common = bool(common_random_numbers)
     sums = np.zeros((3, case_count, poses.count))  # sum of y, y^2, y^4
     blocks = math.ceil(samples / BLOCK_SAMPLES)

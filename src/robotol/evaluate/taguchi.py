@@ -52,7 +52,7 @@ def taguchi_errors(
     # Flatten (case, run) so a chunk can hold part of a case when one case alone exceeds the budget.
     case_index = np.repeat(np.arange(cases), runs)
     run_index = np.tile(np.arange(runs), cases)
-    per_row = bytes_per_evaluation(robot.n_joints) * poses.count
+    per_row = bytes_per_evaluation(robot.n_joints, len(robot.parameter_kinds)) * poses.count
     rows = max(1, memory_bytes // per_row)
     errors = np.empty((cases * runs, poses.count))
     for start in range(0, cases * runs, rows):
