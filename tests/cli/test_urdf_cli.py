@@ -76,6 +76,9 @@ def test_init_writes_a_urdf_starter_that_validates_and_runs(tmp_path, capsys):
     output = capsys.readouterr().out
     assert output.startswith("OK ")
     assert "note: No effect: panda_joint7.offset_deg cannot move the position" in output
+    assert main(["validate", str(study), "--format", "json"]) == 0
+    summary = json.loads(capsys.readouterr().out)
+    assert summary["no_effect"] == ["panda_joint7.offset_deg"] and isinstance(summary["redundant"], list)
     assert main(["run", str(study), "--out", str(tmp_path / "report")]) == 0
     report = (tmp_path / "report" / "report.md").read_text()
     assert "No effect: panda_joint7.offset_deg" in report
