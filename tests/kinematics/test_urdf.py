@@ -61,6 +61,10 @@ def test_merged_fixed_joints_and_leaves():
     assert tree.root == "world"
     with pytest.raises(RobotFileError, match=r"3 leaf links \(ee_link, base, tool0\)"):
         load_urdf(DATA / "ur5_robot.urdf")
+    with pytest.raises(RobotFileError, match="base_link 'nowhere' is not a link of the file"):
+        load_urdf(DATA / "ur5_robot.urdf", base_link="nowhere")
+    with pytest.raises(RobotFileError, match="link 'tool0' is not an ancestor of link 'base_link'"):
+        load_urdf(DATA / "ur5_robot.urdf", base_link="tool0", tip_link="base_link")
     robot = load_urdf(DATA / "ur5_robot.urdf", base_link="base_link", tip_link="ee_link")
     assert robot.joint_names[0] == "shoulder_pan_joint" and robot.n_joints == 6
     np.testing.assert_allclose(robot.tool[:3, 3], [0.0, 0.0823, 0.0])

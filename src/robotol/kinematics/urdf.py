@@ -105,6 +105,8 @@ class UrdfTree:
     def chain(self, base_link: str | None = None, tip_link: str | None = None) -> tuple[UrdfJoint, ...]:
         """The joints from ``base_link`` (default: the root) to ``tip_link`` (default: the single leaf)."""
         base = self.root if base_link is None else base_link
+        if base not in self.links:
+            raise RobotFileError(f"{self.origin}: base_link {base!r} is not a link of the file")
         if tip_link is None:
             leaves = self.leaves
             if len(leaves) != 1:
@@ -115,9 +117,8 @@ class UrdfTree:
             tip = leaves[0]
         else:
             tip = tip_link
-        for role, link in (("base_link", base), ("tip_link", tip)):
-            if link not in self.links:
-                raise RobotFileError(f"{self.origin}: {role} {link!r} is not a link of the file")
+        if tip not in self.links:
+            raise RobotFileError(f"{self.origin}: tip_link {tip!r} is not a link of the file")
         by_child = {joint.child: joint for joint in self.joints.values()}
         path: list[UrdfJoint] = []
         link = tip
