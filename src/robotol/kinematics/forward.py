@@ -7,13 +7,14 @@ structure of Rz and Rx makes a full 4x4 product unnecessary). There is a loop ov
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from robotol.errors import KinematicsError
 from robotol.kinematics.placement import axis_rotations, frame_deviations, rotations_from_rpy, tilted_axes
-from robotol.kinematics.robot import FRAME_KINDS, FRAMES, Robot
+from robotol.kinematics.robot import FRAME_KINDS, FRAMES, URDF_KINDS, Robot
 
 DEFAULT_CHUNK_SIZE = 4096
 """Poses evaluated per chunk. Small enough that the working arrays stay in the CPU cache (for puma560 on the
@@ -197,9 +198,9 @@ class _Frame:
     def translate(self, k: int, amount: np.ndarray) -> None:
         self.p += np.multiply(self.c[k], amount, out=self.scratch)
 
-    def rotate(self, k: int, angle: np.ndarray) -> None:
-        """Right-multiply by the rotation about the frame's own axis k by ``angle`` (m,)."""
-        cos, sin = cos_sin(angle)
+    def rotate(self, k: int, angle: np.ndarray | float) -> None:
+        """Right-multiply by the rotation about the frame's own axis k by ``angle`` (m,) or a scalar."""
+        cos, sin = (math.cos(angle), math.sin(angle)) if isinstance(angle, float) else cos_sin(angle)
         i, j = _ROTATED_PAIR[k]
         first, second, new = self.c[i], self.c[j], self.spare
         np.multiply(first, cos, out=new)
@@ -216,41 +217,55 @@ class _Frame:
         return (*self.c, self.p)
 
 
-def _urdf_chain_end(robot: Robot, parameters: np.ndarray, base: np.ndarray) -> tuple[np.ndarray, ...]:
-    """The frame ``(c0, c1, c2, p)``, each (3, m), after the last URDF joint, for parameters (m, n, 9).
+def _urdf_chain_end(
+    robot: Robot, joints: np.ndarray, deviations: np.ndarray | None, base: np.ndarray
+) -> tuple[np.ndarray, ...]:
+    """The frame ``(c0, c1, c2, p)``, each (3, m), after the last URDF joint, for joints (m, n) and table
+    deviations (m, n, 9) or None.
 
     Each joint is ``Trans(x, y, z) Rz(yaw) Ry(pitch) Rx(roll)`` and its motion, applied as elementary steps on
-    the frame columns; a step whose parameter is zero for the whole chunk (a zero origin component without
-    deviations, the usual case) is skipped, and a motion about a coordinate axis without tilt is one more
-    elementary rotation.
+    the frame columns. A parameter without deviations in the chunk stays a scalar (its cosine is computed once),
+    and a step whose parameter is zero for the whole chunk is skipped; a motion about a coordinate axis without
+    tilt is one more elementary rotation.
     """
-    m, n = parameters.shape[:2]
-    table = np.ascontiguousarray(np.moveaxis(parameters, 0, -1))  # (n, 9, m): one contiguous row per parameter
+    m, n = joints.shape
+    joint_rows = np.ascontiguousarray(joints.T)  # (n, m)
+    # One pass over the deviations says which parameters vary in this chunk; the others stay nominal scalars.
+    varying = np.zeros((n, 9), dtype=bool) if deviations is None else np.any(deviations != 0.0, axis=0)
+
+    def value(joint: int, kind: int):
+        nominal = float(robot.dh[joint, kind])
+        return nominal + deviations[:, joint, kind] if varying[joint, kind] else nominal
+
     frame = _Frame(base, m)
+    offset = URDF_KINDS.index("offset")
     for joint in range(n):
-        x, y, z, roll, pitch, yaw, value, tilt_a, tilt_b = table[joint]
-        for k, amount in enumerate((x, y, z)):
-            if amount.any():
+        for k in range(3):
+            amount = value(joint, k)
+            if not isinstance(amount, float) or amount != 0.0:
                 frame.translate(k, amount)
-        for k, angle in ((2, yaw), (1, pitch), (0, roll)):
-            if angle.any():
+        for k, kind in ((2, 5), (1, 4), (0, 3)):  # Rz(yaw) Ry(pitch) Rx(roll)
+            angle = value(joint, kind)
+            if not isinstance(angle, float) or angle != 0.0:
                 frame.rotate(k, angle)
+        motion = joint_rows[joint] + value(joint, offset)
+        tilt_a, tilt_b = value(joint, 7), value(joint, 8)
         coordinate = _coordinate_axis(robot.axes[joint])
         prismatic = robot.joint_types[joint] == "prismatic"
-        if coordinate is not None and not tilt_a.any() and not tilt_b.any():
+        if coordinate is not None and not varying[joint, 7:9].any() and tilt_a == 0.0 and tilt_b == 0.0:
             k, sign = coordinate
-            signed = value if sign > 0.0 else -value
+            signed = motion if sign > 0.0 else -motion
             if prismatic:
                 frame.translate(k, signed)
             else:
                 frame.rotate(k, signed)
             continue
-        axis = tilted_axes(robot.axes[joint], tilt_a, tilt_b)  # (m, 3)
+        axis = tilted_axes(robot.axes[joint], tilt_a, tilt_b)  # (3,) or (m, 3)
         if prismatic:
             for k in range(3):
-                frame.translate(k, axis[:, k] * value)
+                frame.translate(k, axis[..., k] * motion)
         else:
-            frame.apply(axis_rotations(axis, value))
+            frame.apply(np.broadcast_to(axis_rotations(axis, motion), (m, 3, 3)))
     return frame.columns()
 
 
@@ -320,9 +335,14 @@ def forward_kinematics(
         rows = max(1, int(chunk_size) // max(per_row, 1))
         slices = [slice(start, min(start + rows, batch[0])) for start in range(0, batch[0], rows)]
     for part in slices:
-        parameters = link_parameters(robot, joints[part], None if table is None else table[part])
         part_frames = None if frames is None else frames[part].reshape(-1, len(FRAMES), len(FRAME_KINDS))
-        columns = _chain_end(robot, parameters.reshape(-1, n, kinds), part_frames)
+        if robot.convention == "urdf":
+            base, tool = frame_transforms(robot, part_frames)
+            part_table = None if table is None else table[part].reshape(-1, n, kinds)
+            columns = _apply_transform(_urdf_chain_end(robot, joints[part].reshape(-1, n), part_table, base), tool)
+        else:
+            parameters = link_parameters(robot, joints[part], None if table is None else table[part])
+            columns = _chain_end(robot, parameters.reshape(-1, n, kinds), part_frames)
         # rotation[part] is a contiguous block, so these reshapes are views into the result.
         block_rotation = rotation[part].reshape(-1, 3, 3)
         for j in range(3):
@@ -345,15 +365,13 @@ def cos_sin(angle: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _chain_end(robot: Robot, parameters: np.ndarray, frames: np.ndarray | None) -> tuple[np.ndarray, ...]:
-    """The tool frame ``(c0, c1, c2, p)``, each (3, m), for flat parameters (m, n, k) and frame deviations
-    (m, 2, 6) or None.
+    """The tool frame ``(c0, c1, c2, p)``, each (3, m), of a DH robot for flat parameters (m, n, 4) and frame
+    deviations (m, 2, 6) or None.
 
     The DH chain uses the same arithmetic as :func:`_link_step`, written in place on preallocated arrays (about
     20 % faster), because this is the hot loop of every Monte Carlo and Taguchi evaluation.
     """
     base, tool = frame_transforms(robot, frames)
-    if robot.convention == "urdf":
-        return _apply_transform(_urdf_chain_end(robot, parameters, base), tool)
     m, n = parameters.shape[:2]
     # (n, m) contiguous rows per parameter kind
     theta, d, a, alpha = (np.ascontiguousarray(parameters[:, :, kind].T) for kind in range(4))
