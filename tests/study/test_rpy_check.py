@@ -92,7 +92,8 @@ def test_geodesic_study_gets_no_warning(tmp_path, capsys):
     study = tmp_path / "ur5.toml"
     study.write_text(_text(""), encoding="utf-8")
     assert main(["validate", str(study)]) == 0
-    assert len(capsys.readouterr().out.splitlines()) == 1
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[0].startswith("OK ") and not any(line.startswith("warning:") for line in lines)
 
 
 def test_rpy_inflation_is_one_far_from_the_singularity_and_large_near_it():

@@ -6,6 +6,7 @@ import argparse
 
 from robotol.cli._arguments import number
 from robotol.cli._output import add_format_option, print_json
+from robotol.cli.robots import add_chain_options, load_cli_robot
 from robotol.errors import KinematicsError
 
 
@@ -15,10 +16,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "fk",
         help="forward kinematics: the end-effector pose at given joint values",
         description="Print the end-effector pose (rotation matrix, position in the robot's length unit, roll-pitch-yaw "
-        "angles in degrees) of a built-in robot or a robot file at the given joint values. Revolute joints take "
-        "degrees, prismatic joints the robot's length unit; values outside the joint limits are refused.",
+        "angles in degrees) of a built-in robot, a robot TOML file or a URDF chain at the given joint values. "
+        "Revolute joints take degrees, prismatic joints the robot's length unit; values outside the joint limits are "
+        "refused.",
     )
-    parser.add_argument("robot", metavar="NAME", help="built-in robot name or path to a robot TOML file")
+    parser.add_argument("robot", metavar="NAME", help="built-in robot name, or path to a robot TOML or URDF file")
     parser.add_argument(
         "--joints-deg",
         dest="joints",
@@ -29,16 +31,21 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         help="one value per joint: degrees for a revolute joint, the robot's length unit (robotol robots show NAME) "
         "for a prismatic joint",
     )
+    add_chain_options(parser)
     add_format_option(parser)
     parser.set_defaults(handler=_run)
+
+
+def _joint_label(robot, index: int) -> str:
+    return f"{index + 1} ({robot.joint_names[index]})" if robot.joint_names else str(index + 1)
 
 
 def _run(arguments: argparse.Namespace) -> int:
     import numpy as np
 
-    from robotol.kinematics import forward_kinematics, load_robot, rpy_angles
+    from robotol.kinematics import forward_kinematics, rpy_angles
 
-    robot = load_robot(arguments.robot)
+    robot = load_cli_robot(arguments)
     values = np.array(arguments.joints, dtype=float)
     if values.shape != (robot.n_joints,):
         raise KinematicsError(
@@ -54,8 +61,8 @@ def _run(arguments: argparse.Namespace) -> int:
         if not robot.prismatic[index]:
             low, high = np.degrees(low), np.degrees(high)
         raise KinematicsError(
-            f"joint {index + 1} of robot {robot.name!r}: --joints-deg value {float(values[index])!r} is outside its "
-            f"limits [{low:.10g}, {high:.10g}] {unit}"
+            f"joint {_joint_label(robot, index)} of robot {robot.name!r}: --joints-deg value "
+            f"{float(values[index])!r} is outside its limits [{low:.10g}, {high:.10g}] {unit}"
         )
     pose = forward_kinematics(robot, joints)
     rpy_deg = np.degrees(rpy_angles(pose.rotation))

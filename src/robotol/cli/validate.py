@@ -67,6 +67,8 @@ def validate_command(arguments: argparse.Namespace) -> int:
             }
             for pose_set in resolved.pose_sets
         ],
+        "no_effect": list(resolved.identifiability.no_effect),
+        "redundant": [list(group) for group in resolved.identifiability.redundant],
     }
     # Poses where the "rpy" orientation metric overstates the error (near pitch = +-90 deg).
     flagged = inflated_rpy_poses(resolved.poses.names, resolved.nominal_rpy_deg, resolved.rpy_inflation)
@@ -98,6 +100,8 @@ def validate_command(arguments: argparse.Namespace) -> int:
             f"  pose set {pose_set.prefix!r}: {pose_set.space} {pose_set.method}, {pose_set.generated} points, "
             f"{pose_set.count} poses{unreachable}"
         )
+    for line in resolved.identifiability.lines(resolved.factor_labels):
+        print(f"note: {line}")
     return 0
 
 

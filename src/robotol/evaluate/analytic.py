@@ -16,7 +16,7 @@ Public names
 response="position", orientation_metric="rpy") -> AnalyticEstimate``;
 ``deviation_variances(tolerances, distribution, k) -> ndarray (cases, F)``;
 ``deviation_covariances(variances, correlation) -> ndarray (cases, F, F)``; ``check_correlation(correlation, F)``;
-``response_jacobian(robot, poses, response, metric) -> ndarray (P, 3, 4n)``.
+``response_jacobian(robot, poses, response, metric) -> ndarray (P, 3, N)``.
 """
 
 from __future__ import annotations
@@ -60,7 +60,7 @@ def check_correlation(correlation: np.ndarray | None, factors: int) -> np.ndarra
 
 
 def response_jacobian(robot, poses: NominalPoses, response: str, metric: str | None) -> np.ndarray:
-    """d(response error vector)/d(DH parameters) at each pose, (P, 3, 4n), columns in ``parameter_names()`` order.
+    """d(response error vector)/d(parameters) at each pose, (P, 3, N), columns in ``parameter_names()`` order.
 
     Position: the position Jacobian (length unit per parameter unit); orientation: the roll-pitch-yaw angles'
     (``metric`` "rpy") or the small rotation vector's ("geodesic"), in degrees. ``response`` and ``metric`` as

@@ -399,6 +399,7 @@ def run_study(
         primary_estimator=resolved.analysis_estimator,
         spec=_spec(resolved, populations),
         workspace=workspace_summary(resolved, estimates) if resolved.pose_sets else None,
+        identifiability=resolved.identifiability,
     )
 
 

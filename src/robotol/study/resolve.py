@@ -20,15 +20,16 @@ from pathlib import Path
 import numpy as np
 
 from robotol.analysis import anova, loosest_case
+from robotol.analysis.identifiability import Identifiability, identifiability
 from robotol.design.assignment import DEFAULT_SEARCH_LIMIT, SearchLimitError, choose_array
 from robotol.design.catalogue import get_array
-from robotol.design.factors import ToleranceFactor, tolerance_factor
+from robotol.design.factors import ToleranceFactor, parameter_flat_indices, tolerance_factor
 from robotol.design.inner import InnerDesign, inner_design
 from robotol.design.noise import NoisePlan, noise_plan
 from robotol.design.resolution import Placement, describe_placement, place_factors
 from robotol.errors import RobotolError, StudyFileError
 from robotol.evaluate.poses import NominalPoses, joint_poses
-from robotol.kinematics import Robot, load_robot, robot_from_mapping
+from robotol.kinematics import Robot, load_robot, load_urdf, robot_from_mapping
 from robotol.kinematics.inverse import inverse_kinematics, length_scale
 from robotol.kinematics.metrics import rotation_from_rpy, rpy_angles
 from robotol.study.checks import AUTO, FULL_FACTORIAL, RESPONSES_OF_MEASURE, factor_names, parameter_kind
@@ -112,6 +113,8 @@ class ResolvedStudy:
         The ``[[pose_sets]]``, generated; their poses follow the ``[[poses]]`` in ``poses``, set by set.
     workspace_case : int or None
         0-based case of ``[workspace] case`` (``None``: each response's reference case).
+    identifiability : Identifiability or None
+        Factors with no first-order effect, or redundant, over the study's poses and responses.
     """
 
     study: StudyFile
@@ -132,6 +135,7 @@ class ResolvedStudy:
     spec_limits: tuple[ResponseLimit, ...] = ()
     pose_sets: tuple[ResolvedPoseSet, ...] = ()
     workspace_case: int | None = None
+    identifiability: Identifiability | None = None
 
     @property
     def factor_names(self) -> tuple[str, ...]:
@@ -146,6 +150,11 @@ class ResolvedStudy:
     def spec_limit(self, response: str) -> ResponseLimit | None:
         """The ``[spec]`` limit of ``response``, or ``None``."""
         return next((item for item in self.spec_limits if item.response == response), None)
+
+    @property
+    def factor_labels(self) -> dict[str, str]:
+        """Per factor parameter, its display name, with the parameter in parentheses when they differ."""
+        return factor_labels(self.factors)
 
     def analysis_plan(self, response: str) -> AnalysisPlan:
         """The :class:`AnalysisPlan` of ``response``; raises :class:`RobotolError` listing the studied responses."""
@@ -201,7 +210,16 @@ def resolve_study(study: StudyFile) -> ResolvedStudy:
         spec_limits=spec_limits,
         pose_sets=pose_sets,
         workspace_case=workspace_case,
+        identifiability=identifiability(robot, [factor.parameter for factor in factors], poses, responses),
     )
+
+
+def factor_labels(factors) -> dict[str, str]:
+    """Per factor parameter, its display name, with the parameter in parentheses when they differ."""
+    return {
+        factor.parameter: factor.name if factor.name == factor.parameter else f"{factor.name} ({factor.parameter})"
+        for factor in factors
+    }
 
 
 def _analysis_plan(study: StudyFile, inner: InnerDesign, response: str, default_estimator: str) -> AnalysisPlan:
@@ -230,7 +248,7 @@ def _anova_interactions(config, settings: AnalysisSection) -> tuple[tuple[str, s
 
 def _robot(study: StudyFile) -> Robot:
     section = study.config.robot
-    key = "builtin" if section.builtin is not None else "file" if section.file is not None else "inline"
+    key = next(key for key in ("builtin", "file", "urdf", "inline") if getattr(section, key) is not None)
     try:
         if section.builtin is not None:
             if "/" in section.builtin or "\\" in section.builtin or section.builtin.endswith(".toml"):
@@ -241,6 +259,8 @@ def _robot(study: StudyFile) -> Robot:
             if not path.is_absolute():
                 path = study.base_directory / path
             robot = load_robot(path)
+        elif section.urdf is not None:
+            robot = _urdf_robot(study, section)
         else:
             robot = robot_from_mapping(section.inline, origin=INLINE_ORIGIN)
     except StudyFileError:
@@ -254,6 +274,20 @@ def _robot(study: StudyFile) -> Robot:
         message = str(error).removeprefix(f"{INLINE_ORIGIN}: ")
         raise study.error(("robot", key), message) from None
     return robot
+
+
+def _urdf_robot(study: StudyFile, section) -> Robot:
+    path = Path(section.urdf)
+    if not path.is_absolute():
+        path = study.base_directory / path
+    tool = None
+    if section.tool is not None:
+        tool = np.eye(4)
+        tool[:3, :3] = rotation_from_rpy(*np.radians(section.tool.rpy_deg))
+        tool[:3, 3] = section.tool.xyz
+    return load_urdf(
+        path, base_link=section.base_link, tip_link=section.tip_link, tool=tool, length_unit=section.length_unit or "m"
+    )
 
 
 def _joint_values(
@@ -379,8 +413,19 @@ def _factors(study: StudyFile, robot: Robot) -> tuple[ToleranceFactor, ...]:
     valid = robot.parameter_names()
     for index, section in enumerate(study.config.factors):
         path = ("factors", index)
-        link = int(section.parameter[len(parameter_kind(section.parameter)) :])
-        if link > robot.n_joints:
+        if "." in section.parameter:
+            # A URDF joint's or a frame's parameter: the robot's own names decide.
+            try:
+                parameter_flat_indices(robot, [section.parameter])
+            except RobotolError as error:
+                raise study.error((*path, "parameter"), str(error)) from None
+        elif robot.convention == "urdf":
+            raise study.error(
+                (*path, "parameter"),
+                f"got {format_value(section.parameter)}; robot {robot.name!r} is a URDF chain: its parameters are "
+                f"named after its joints ({', '.join(robot.joint_names)}), e.g. {robot.parameter_names()[6]}",
+            )
+        elif int(section.parameter[len(parameter_kind(section.parameter)) :]) > robot.n_joints:
             raise study.error(
                 (*path, "parameter"),
                 f"got {format_value(section.parameter)}; robot {robot.name!r} has links 1..{robot.n_joints} "

@@ -25,6 +25,7 @@ from typing import Any
 import numpy as np
 
 from robotol.analysis import AnovaResult, Improvement, Prediction, ResponseTable
+from robotol.analysis.identifiability import Identifiability
 from robotol.atomic import write_text_atomic
 from robotol.design.assignment import Alias
 from robotol.errors import RobotolError, StudyFileError
@@ -292,6 +293,8 @@ class StudyResult:
     workspace : WorkspaceSummary or None
         The pose sets and the per-pose, share, region and ranking view of each response (studies with
         ``[[pose_sets]]``; see :mod:`robotol.study.workspace`).
+    identifiability : Identifiability or None
+        Factors with no first-order effect, or redundant, over the poses (None in results of older versions).
     """
 
     config: StudyConfig
@@ -310,6 +313,7 @@ class StudyResult:
     primary_estimator: str
     spec: SpecResult | None = None
     workspace: WorkspaceSummary | None = None
+    identifiability: Identifiability | None = None
 
     @property
     def responses(self) -> tuple[str, ...]:

@@ -68,7 +68,7 @@ def rpy_inflation_of_poses(
     ratios = []
     for start in range(0, joints.shape[0], chunk):
         stop = start + chunk
-        perturbed = forward_kinematics(robot, joints[start:stop], deviations[:, np.newaxis, :, :]).rotation
+        perturbed = forward_kinematics(robot, joints[start:stop], deviations[:, np.newaxis]).rotation
         ratios.append(rpy_inflation(nominal[start:stop], perturbed))
     return np.concatenate(ratios)
 
