@@ -4,7 +4,6 @@ the parameter Jacobian of the joint-placement parameters against finite differen
 from pathlib import Path
 
 import numpy as np
-import pinocchio
 import pytest
 
 from robotol.errors import RobotFileError
@@ -17,6 +16,8 @@ PUBLISHED = [("ur5_robot.urdf", "tool0"), ("panda.urdf", "panda_hand_tcp"), ("so
 
 
 def _pinocchio_poses(path, tip, robot, joints):
+    # The independent implementation (test-only); CI's lowest-versions run cannot install it (its wheels need numpy 2).
+    pinocchio = pytest.importorskip("pinocchio", reason="pinocchio (pip install pin) is not installed")
     model = pinocchio.buildModelFromUrdf(str(path))
     data = model.createData()
     frame = model.getFrameId(tip)
