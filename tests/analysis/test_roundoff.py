@@ -97,10 +97,11 @@ interactions = [["theta1", "theta2"]]
 
 
 def test_a_factor_with_no_effect_is_not_a_largest_contribution_and_shows_as_zero():
-    # L1 cannot turn the hand: its SS is round-off (2.5e-29 dB^2 here), with a zero error.
+    # L1 cannot turn the hand: its SS is round-off (2.5e-29 dB^2 with numpy 2; exactly 0 with numpy 1.26), with a
+    # zero error.
     result = run_study(StudyConfig.from_mapping(tomllib.loads(_study("geodesic"))))
     row = result.analysis("orientation").anova.row("L1")
-    assert 0.0 < row.ss < 1e-20 and row.contribution_percent > 0.0
+    assert abs(row.ss) < 1e-20
     headline = next(line for line in findings(result) if line.startswith("Orientation ("))
     assert "L1" not in headline.split("significant")[0]
     assert "largest contributions theta2" in headline
@@ -108,4 +109,5 @@ def test_a_factor_with_no_effect_is_not_a_largest_contribution_and_shows_as_zero
     assert "| L1 | 1 | 0 | 0 |" in markdown
     assert "e-29" not in markdown and "e-28" not in markdown
     assert "No pooling. Zero error: the error sum of squares is zero to rounding" in markdown
-    assert "are round-off and shown as 0" in markdown
+    if row.ss != 0.0:
+        assert "are round-off and shown as 0" in markdown

@@ -178,5 +178,6 @@ def test_clopper_pearson_equals_the_beta_quantiles_of_scipy_stats():
     low, high = clopper_pearson(within, 10_000, 0.99)
     expected_low = np.where(within > 0, stats.beta.ppf(0.005, within, 10_000 - within + 1), 0.0)
     expected_high = np.where(within < 10_000, stats.beta.ppf(0.995, within + 1, 10_000 - within), 1.0)
-    np.testing.assert_allclose(low, np.nan_to_num(expected_low), rtol=1e-12, atol=1e-15)
-    np.testing.assert_allclose(high, np.nan_to_num(expected_high, nan=1.0), rtol=1e-12, atol=1e-15)
+    # scipy versions compute the beta quantile by different routes (1e-12 apart in scipy 1.11).
+    np.testing.assert_allclose(low, np.nan_to_num(expected_low), rtol=1e-10, atol=1e-15)
+    np.testing.assert_allclose(high, np.nan_to_num(expected_high, nan=1.0), rtol=1e-10, atol=1e-15)
