@@ -154,10 +154,10 @@ def _write(directory: Path, name: str, text: str) -> Path:
         ("folder.toml", "Is a directory"),
         ("missing.toml", "No such file or directory"),
         ("loop_a.toml", "Too many levels of symbolic links"),
-        ("/dev/null", "name: is required"),
-        # An unbounded read of /dev/zero used to end in MemoryError (or exhaust the machine's memory).
-        ("/dev/zero", "larger than 16 MiB, not a robot description"),
-        ("/dev/urandom", "larger than 16 MiB"),
+        # Devices never end (an unbounded read of /dev/zero used to end in MemoryError): only regular files are read.
+        ("/dev/null", "is a character device, not a regular file"),
+        ("/dev/zero", "is a character device, not a regular file"),
+        ("/dev/urandom", "is a character device, not a regular file"),
     ],
 )
 def test_robots_show_bad_robot(work, capsys, target, fragment):
@@ -170,7 +170,7 @@ def test_robots_show_bad_robot(work, capsys, target, fragment):
 )
 def test_robot_file_bad_number(work, capsys, value, fragment):
     path = _write(work, "robot.toml", ROBOT.format(a=value))
-    assert_one_line_error(capsys, ["robots", "show", path], "links[0].a", fragment, directory=work)
+    assert_one_line_error(capsys, ["robots", "show", path], "links[1].a", fragment, directory=work)
 
 
 def test_robots_without_action_is_one_line(work, capsys):
@@ -180,8 +180,6 @@ def test_robots_without_action_is_one_line(work, capsys):
 @pytest.mark.parametrize(
     ("joints", "fragment"),
     [
-        (["nan", "0"], "joint values must be finite numbers; got nan"),
-        (["inf", "0"], "joint values must be finite numbers; got inf"),
         (["0"], "has 2 joints; --joints-deg got 1 values"),
         (["720", "0"], "joint 1 of robot 'planar2': --joints-deg value 720.0 is outside its limits [-180, 180] deg"),
         (["0", "-180.5"], "joint 2"),
@@ -233,8 +231,8 @@ def test_arrays_bad_input(work, capsys, argv, fragment):
 
 CSV_CASES = {
     "empty": (b"", "empty file"),
-    "binary": (bytes(range(256)), "cannot read the file"),
-    "utf16": ("1,2\n3,4\n".encode("utf-16"), "cannot read the file"),
+    "binary": (bytes(range(256)), "is a binary file, not a measured-data CSV"),
+    "utf16": ("1,2\n3,4\n".encode("utf-16"), "is a binary file, not a measured-data CSV"),
     "nan": (b"1,2\n3,nan\n5,6\n7,8\n", "'nan' is not a finite number"),
     "inf": (b"1,2\n3,inf\n5,6\n7,8\n", "'inf' is not a finite number"),
     "ragged": (b"1,2\n3\n5,6\n7,8\n", "line 2: 1 cells, expected 2"),
@@ -264,7 +262,7 @@ def test_analyze_bad_csv(work, capsys, case):
         ("missing.csv", "No such file"),
         ("folder.toml", "Is a directory"),
         ("loop_a.toml", "Too many levels"),
-        ("/dev/zero", "larger than 64 MiB"),
+        ("/dev/zero", "is a character device, not a regular file"),
     ],
 )
 def test_analyze_unreadable_data(work, capsys, target, fragment):
@@ -300,11 +298,9 @@ def test_analyze_larger_the_better_needs_positive_values(work, capsys, content):
         (["--array", "L4", "--factors", "A,B", "--interactions", "AxZ"], "factors: A, B"),
         (["--array", "L4", "--factors", "A,B,C", "--interactions", "AxB"], "aliased"),
         (["--array", "L4", "--factors", "A,B", "--pool", "A,B"], "every term would be pooled"),
-        (["--array", "L4", "--factors", "A,B", "--alpha", "nan"], "alpha nan: expected a number strictly between"),
         (["--array", "L4", "--factors", "A,B", "--alpha", "0"], "alpha 0.0"),
         (["--array", "L4", "--factors", "A,B", "--alpha", "1"], "alpha 1.0"),
         (["--array", "L4", "--factors", "A,B", "--alpha", "-0.05"], "alpha -0.05"),
-        (["--array", "L4", "--factors", "A,B", "--alpha", "inf"], "alpha inf"),
     ],
 )
 def test_analyze_bad_flags(work, capsys, flags, fragment):
@@ -324,7 +320,7 @@ def test_analyze_bad_flags(work, capsys, flags, fragment):
         ("loop_a.toml", "Too many levels of symbolic links"),
         ("empty.toml", "is empty"),
         ("binary.toml", "is a binary file"),
-        ("/dev/null", "is empty"),
+        ("/dev/null", "is a character device, not a regular file"),
     ],
 )
 def test_study_file_unreadable(work, capsys, command, target, fragment):
@@ -345,7 +341,7 @@ STUDY_EDITS = {
             f'[[robot.inline.links]]\njoint = "revolute"\nd = 0\na = {BIG_INTEGER}\nalpha_deg = 0\n'
             '[[robot.inline.links]]\njoint = "revolute"\nd = 0\na = 1\nalpha_deg = 0\n',
         ),
-        "links[0].a: expected a finite number, got an integer of 401 digits",
+        "robot.inline.links[1].a: expected a finite number, got an integer of 401 digits",
     ),
     # A target at 1e308 used to overflow the solver's residuals (scipy ValueError).
     "target far beyond reach": (
@@ -397,6 +393,43 @@ def test_validate_noperm_file_as_root_is_still_read(work, capsys):
         path.chmod(0o644)
 
 
+def _with_nesting(text: str, kind: str, depth: int, *, table: str = "") -> str:
+    """``text`` with ``depth`` levels of ``kind`` added at its top level, or inside ``[table]`` when given."""
+    if kind == "table header":
+        return text + "\n[" + ".".join([*([table] if table else []), *["deep"] * depth]) + "]\n"
+    line = {
+        "arrays": "deep = " + "[" * depth + "]" * depth,
+        "inline tables": "deep = " + "{ a = " * depth + "1" + " }" * depth,
+        "dotted keys": "deep" + ".a" * depth + " = 1",
+    }[kind]
+    if table:
+        return text.replace(f"[{table}]\n", f"[{table}]\n{line}\n", 1)
+    return line + "\n" + text
+
+
+@pytest.mark.parametrize("depth", [500, 5000])
+@pytest.mark.parametrize("kind", ["arrays", "inline tables", "dotted keys", "table header"])
+@pytest.mark.parametrize("where", ["study", "study's robot table", "robot file of a study", "robot file"])
+def test_deeply_nested_toml_is_one_line(work, capsys, where, kind, depth):
+    # tomllib (arrays, inline tables) or the schema's walk of the parsed tables used to end in RecursionError.
+    fragment = "nested more than 64 levels deep"
+    robot = ROBOT.format(a="1.0")
+    if where == "robot file":
+        _write(work, "arm.toml", _with_nesting(robot, kind, depth))
+        assert_one_line_error(capsys, ["robots", "show", "arm.toml"], fragment, directory=work)
+        return
+    if where == "robot file of a study":
+        _write(work, "arm.toml", _with_nesting(robot, kind, depth))
+        text = (STUDY + OPTIMIZE).replace('builtin = "planar2"', 'file = "arm.toml"')
+    elif where == "study's robot table":
+        text = _with_nesting(STUDY + OPTIMIZE, kind, depth, table="robot")
+    else:
+        text = _with_nesting(STUDY + OPTIMIZE, kind, depth)
+    _write(work, "case.toml", text)
+    for command in ("validate", "optimize"):
+        assert_one_line_error(capsys, [command, "case.toml"], fragment, directory=work)
+
+
 OPTIMIZE_EDITS = {
     # 10 ** (4000 / 10) used to raise OverflowError out of TargetSection.max_mean_square.
     "target -4000 dB": (("min_sn_db = 22.0", "min_sn_db = -4000.0"), "optimize.target.min_sn_db: got -4000.0"),
@@ -441,6 +474,10 @@ def test_optimize_without_section(work, capsys):
         (["run", "study.toml", "--out", "precious.txt"], "exists and is not a directory"),
         (["run", "study.toml", "--out", "precious.txt", "--force"], "exists and is not a directory"),
         (["run", "study.toml", "--out", "full"], "directory exists and is not empty (use --force"),
+        # --force used to replace any directory: only one robotol wrote (its marker file) is replaced.
+        (["run", "study.toml", "--out", "full", "--force"], "replaces only a directory robotol wrote"),
+        (["paper", "--out", "full", "--force"], "replaces only a directory robotol wrote"),
+        (["init", "--out", "precious.txt", "--force"], "overwrites only a file robotol wrote"),
         (["run", "study.toml", "--out", "."], "directory exists and is not empty"),
         (["run", "study.toml", "--out", ""], "directory exists and is not empty"),
         (["run", "study.toml", "--out", "no/such/dir"], "the parent directory no/such does not exist"),
@@ -479,7 +516,7 @@ API_CASES = {
     "robot_from_mapping huge int": (
         lambda: robot_from_mapping({**ONE_LINK, "links": [{**ONE_LINK["links"][0], "a": 10**400}]}, origin="o"),
         RobotFileError,
-        "o: links[0].a: expected a finite number",
+        "o: links[1].a: expected a finite number",
     ),
     "robot_from_mapping inf": (
         lambda: robot_from_mapping({**ONE_LINK, "links": [{**ONE_LINK["links"][0], "d": math.inf}]}, origin="o"),
@@ -589,7 +626,7 @@ def test_optimize_study_api_refuses_other_types(bad):
     ("argv", "fragment"),
     [
         (["fk", "planar2", "--joints-deg", "nan", "0"], "finite"),
-        (["analyze", "binary.toml", "--array", "L4", "--factors", "A"], "cannot read the file"),
+        (["analyze", "binary.toml", "--array", "L4", "--factors", "A"], "is a binary file, not a measured-data CSV"),
         (["validate", "case.toml"], "embedded null byte"),
     ],
 )
@@ -632,7 +669,7 @@ def test_flag_errors_exit_2_today(capsys):
         main(["fk", "planar2", "--joints-deg", "abc", "0"])
     assert raised.value.code == 2
     error = capsys.readouterr().err
-    assert "invalid float value: 'abc'" in error and "Traceback" not in error
+    assert "argument --joints-deg: 'abc' is not a number" in error and "Traceback" not in error
 
 
 def test_no_command_prints_help_and_exits_2(capsys):
@@ -734,3 +771,185 @@ def test_init_with_a_non_utf8_file_name(tmp_path, capsys):
     if code == 2:
         assert captured.err.startswith("robotol: error: ") and captured.err.count("\n") == 1
     assert sorted(path.name for path in tmp_path.iterdir() if path.name.startswith(".")) == []
+
+
+# --- typos read as numbers, non-regular files, robot-file bounds, checks that validate runs before a run -----------
+
+
+def _usage_error(capsys, argv) -> str:
+    with pytest.raises(SystemExit) as raised:
+        main([str(item) for item in argv])
+    error = capsys.readouterr().err
+    assert raised.value.code == 2
+    assert error.count("\n") == 1 and error.startswith("robotol: error: "), error
+    return error
+
+
+@pytest.mark.parametrize(
+    ("argv", "fragment"),
+    [
+        (["fk", "planar2", "--joints-deg", "1_0", "0"], "argument --joints-deg: '1_0' is not a number"),
+        (["fk", "planar2", "--joints-deg", "nan", "0"], "argument --joints-deg: 'nan' is not a finite number"),
+        (["fk", "planar2", "--joints-deg", "1e999", "0"], "'1e999' is not a finite number"),
+        (["analyze", "data.csv", "--array", "L4", "--factors", "A", "--alpha", "0_1"], "'0_1' is not a number"),
+        (["analyze", "data.csv", "--array", "L4", "--factors", "A", "--alpha", "inf"], "'inf' is not a finite"),
+        (["arrays", "choose", "--levels", "2,2", "--search-limit", "1_0"], "expected a whole number >= 1"),
+        (["run", "study.toml", "--out", "report", "--seed", "1_0"], "expected a whole number in 0 .. 2**63 - 1"),
+    ],
+)
+def test_numbers_on_the_command_line_are_parsed_strictly(work, capsys, argv, fragment):
+    before = _snapshot(work)
+    assert fragment in _usage_error(capsys, argv)
+    assert _snapshot(work) == before
+
+
+@pytest.mark.parametrize(
+    ("argv", "fragment"),
+    [
+        (["analyze", "data.csv", "--array", "L4", "--factors", "A", "--columns", "1_0"], "--columns '1_0'"),
+        (["arrays", "choose", "--levels", "2,1_0"], "--levels '2,1_0'"),
+        (["arrays", "choose", "--levels", "2,2", "--interactions", "1x0_2"], "--interactions '1x0_2'"),
+    ],
+)
+def test_number_lists_on_the_command_line_are_parsed_strictly(work, capsys, argv, fragment):
+    (work / "data.csv").write_text("1,2\n3,4\n5,6\n7,8\n", encoding="utf-8")
+    assert_one_line_error(capsys, argv, fragment, directory=work)
+
+
+def test_a_digit_separator_in_a_csv_cell_is_an_error_not_ten(work, capsys):
+    # float("1_0") is 10: the S/N of run 2 used to change from 18.05 dB to -16.99 dB without a word.
+    (work / "data.csv").write_text("0.1,0.2\n1_0,0.2\n0.1,0.2\n0.1,0.2\n", encoding="utf-8")
+    assert_one_line_error(
+        capsys,
+        ["analyze", "data.csv", "--array", "L4", "--factors", "A,B"],
+        "data.csv: line 2: column 1: '1_0' is not a number",
+        directory=work,
+    )
+
+
+@pytest.mark.parametrize(
+    ("content", "fragment"),
+    [
+        (b"\xef\xbb\xbf1,2\n3,4\n5,6\n7,8\n", None),
+        (b"\x89PNG\r\n\x1a\n\x00\x00\x00\rIHDR", "data.csv: is a binary file, not a measured-data CSV"),
+        ("y1,y2\n1,2\n3,4\n5,6\n7,caf\xe9\n".encode("latin-1"), "data.csv: is not UTF-8 text (byte 23: b'\\xe9')"),
+    ],
+)
+def test_csv_input_follows_the_study_file_rules(work, capsys, content, fragment):
+    (work / "data.csv").write_bytes(content)
+    argv = ["analyze", "data.csv", "--array", "L4", "--factors", "A,B"]
+    if fragment is None:
+        assert main(argv) == 0, capsys.readouterr().err
+        return
+    assert_one_line_error(capsys, argv, fragment, directory=work)
+
+
+@pytest.mark.parametrize(
+    ("argv", "fragment"),
+    [
+        (
+            ["validate", "pipe.toml"],
+            "pipe.toml: cannot read the study file: is a FIFO (named pipe), not a regular file",
+        ),
+        (["robots", "show", "pipe.toml"], "pipe.toml: cannot read robot file: is a FIFO (named pipe), not a regular"),
+        (["analyze", "pipe.toml", "--array", "L4", "--factors", "A"], "pipe.toml: cannot read the file: is a FIFO"),
+    ],
+)
+def test_a_fifo_is_refused_at_once(work, capsys, argv, fragment):
+    # Reading a FIFO without a writer used to block forever.
+    os.mkfifo(work / "pipe.toml")
+    assert_one_line_error(capsys, argv, fragment, directory=work)
+
+
+@pytest.mark.parametrize(
+    ("link", "fragment"),
+    [
+        ("a = 1e308\nalpha_deg = 0.0", "robot.toml:7: links[1].a: got 1e+308; a robot length is at most 1e+100"),
+        ("a = 1.0\nalpha_deg = 1e308", "robot.toml:8: links[1].alpha_deg: got 1e+308; a fixed angle is at most 360"),
+    ],
+)
+def test_robot_file_magnitudes_are_bounded(work, capsys, link, fragment):
+    # fk used to print inf (with a numpy RuntimeWarning) or a meaningless pose, and exit 0.
+    text = ROBOT.format(a="A").replace("a = A\nalpha_deg = 0.0", link)
+    (work / "robot.toml").write_text(text, encoding="utf-8")
+    assert_one_line_error(capsys, ["fk", "robot.toml", "--joints-deg", "0"], fragment, directory=work)
+
+
+def test_robot_file_with_a_byte_order_mark_is_read(work, capsys):
+    (work / "robot.toml").write_bytes(b"\xef\xbb\xbf" + ROBOT.format(a="1.0").encode("utf-8"))
+    assert main(["fk", "robot.toml", "--joints-deg", "0"]) == 0
+    assert "p (m): 1.000000 0.000000 0.000000" in capsys.readouterr().out
+
+
+def test_a_factor_name_that_reads_as_an_interaction_is_refused_by_validate(work, capsys):
+    # validate said OK and run failed at the end with "term ... is ambiguous" and no FILE:LINE.
+    text = STUDY.replace('parameter = "a1"\n', 'parameter = "a1"\nname = "theta1xtheta2"\n').replace(
+        "[estimators.taguchi]", '[[factors]]\nparameter = "theta2"\ntolerances_deg = [0.15, 0.3]\n[estimators.taguchi]'
+    )
+    _write(work, "named.toml", text)
+    for command in (["validate", "named.toml"], ["run", "named.toml", "--out", "report"]):
+        assert_one_line_error(
+            capsys,
+            command,
+            'named.toml:11: factors[1].name: got "theta1xtheta2"; it reads as the interaction theta1 x theta2',
+            directory=work,
+        )
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "fragment"),
+    [
+        (
+            "tolerances = [0.015, 0.03]",
+            "tolerances = [1e-300, 0.03]",
+            "study.toml:11: factors[1].tolerances[1]: got 1e-300; a length tolerance must be at least 1.8e-11 cm",
+        ),
+        (
+            "tolerances_deg = [0.15, 0.3]",
+            "tolerances_deg = [1e-300, 0.3]",
+            "study.toml:14: factors[2].tolerances_deg[1]: got 1e-300; an angle tolerance must be at least 5.73e-11 deg",
+        ),
+    ],
+)
+def test_tolerances_too_small_to_represent_are_refused_by_validate(work, capsys, old, new, fragment):
+    # run used to fail at the end with "S/N ... is not finite".
+    (work / "study.toml").write_text(STUDY.replace(old, new), encoding="utf-8")
+    for command in (["validate", "study.toml"], ["run", "study.toml", "--out", "report"]):
+        assert_one_line_error(capsys, command, fragment, directory=work)
+
+
+SEVEN_FACTORS = [f"theta{index}" for index in range(1, 7)] + ["a2"]
+
+
+def test_the_array_search_limit_is_a_study_key_named_in_study_words(work, capsys):
+    factors = "".join(
+        f'[[factors]]\nparameter = "{name}"\n{"tolerances" if name == "a2" else "tolerances_deg"} = [0.01, 0.02]\n'
+        for name in SEVEN_FACTORS
+    )
+    pairs = ", ".join(f'["{a}", "{b}"]' for index, a in enumerate(SEVEN_FACTORS) for b in SEVEN_FACTORS[index + 1 :])
+    text = (
+        'schema_version = 1\n[study]\nname = "limit"\n[robot]\nbuiltin = "puma560"\n[[poses]]\n'
+        f'joints_deg = [0, 10, 20, 0, 30, 0]\n{factors}[design.inner]\narray = "auto"\nsearch_limit = 10\n'
+        f"interactions = [{pairs}]\n[estimators.analytic]\n"
+    )
+    _write(work, "limit.toml", text)
+    error = assert_one_line_error(
+        capsys, ["validate", "limit.toml"], "hit the limit of 10 placements", "search_limit = 100", directory=work
+    )
+    assert "on_limit" not in error and "search_limit=" not in error
+    _write(work, "named.toml", text.replace('array = "auto"', 'array = "L64"'))
+    assert_one_line_error(
+        capsys, ["validate", "named.toml"], 'design.inner.search_limit: applies to array = "auto"', directory=work
+    )
+
+
+def test_arrays_choose_names_its_flag_when_the_search_limit_is_hit(work, capsys):
+    interactions = ",".join(f"{a}x{b}" for a in range(1, 8) for b in range(a + 1, 8))
+    error = assert_one_line_error(
+        capsys,
+        ["arrays", "choose", "--levels", "2,2,2,2,2,2,2", "--interactions", interactions, "--search-limit", "10"],
+        "hit the limit of 10 placements",
+        "raise it with --search-limit",
+        directory=work,
+    )
+    assert "on_limit" not in error and "search_limit=" not in error

@@ -5,6 +5,7 @@ import json
 
 import pytest
 
+from robotol.atomic import MARKER_NAME
 from robotol.cli import main
 
 STUDY = """\
@@ -95,8 +96,15 @@ def test_non_empty_directory_refused_then_forced(study, tmp_path, capsys):
     assert main(["run", str(study), "--out", str(out)]) == 2
     assert "not empty (use --force" in capsys.readouterr().err
     assert (out / "keep.txt").read_text(encoding="utf-8") == "mine"
+    # --force used to replace any directory; it replaces only one robotol wrote.
+    assert main(["run", str(study), "--out", str(out), "--force"]) == 2
+    assert "--force replaces only a directory robotol wrote" in capsys.readouterr().err
+    assert (out / "keep.txt").read_text(encoding="utf-8") == "mine"
+    (out / "keep.txt").unlink()
+    assert main(["run", str(study), "--out", str(out)]) == 0
+    (out / "stale.csv").write_text("from an older run", encoding="utf-8")
     assert main(["run", str(study), "--out", str(out), "--force"]) == 0
-    assert not (out / "keep.txt").exists() and (out / "report.html").is_file()
+    assert not (out / "stale.csv").exists() and (out / "report.html").is_file()
 
 
 def test_failed_run_leaves_no_directory_and_keeps_old_content(study, tmp_path, capsys):
@@ -113,8 +121,10 @@ def test_failed_run_leaves_no_directory_and_keeps_old_content(study, tmp_path, c
     assert not out.exists()
     out.mkdir()
     (out / "old.txt").write_text("old", encoding="utf-8")
+    (out / MARKER_NAME).write_text("robotol wrote this directory", encoding="utf-8")
     assert main(["run", str(bad), "--out", str(out), "--force"]) == 2
-    assert [path.name for path in out.iterdir()] == ["old.txt"]
+    assert "not finite" in capsys.readouterr().err
+    assert sorted(path.name for path in out.iterdir()) == [MARKER_NAME, "old.txt"]
     assert sorted(path.name for path in tmp_path.iterdir()) == ["bad.toml", "report", "study.toml"]
 
 
@@ -210,7 +220,12 @@ def _bad_out(tmp_path, case):
         ),
         "out is a file": (tmp_path / "file.txt", "exists and is not a directory"),
         "non-empty": (full, "directory exists and is not empty (use --force to replace it)"),
-        "name too long": (tmp_path / ("a" * 250), "cannot write in {parent}: File name too long"),
+        # A 250-byte name used to be refused (the staging name added to it was too long); 256 bytes is too long.
+        "name too long": (
+            tmp_path / ("a" * 256),
+            f"the name '{'a' * 20}...{'a' * 10}' is 256 bytes long; the file system allows at most 255 bytes per "
+            "name; choose a shorter --out",
+        ),
     }
     out, message = cases[case]
     return out, message.format(parent=out.parent)
@@ -244,3 +259,34 @@ def test_out_that_is_not_utf8_is_refused_before_the_run(study, tmp_path, capsys,
     out = str(tmp_path) + "/" + b"\xff".decode("utf-8", "surrogateescape")
     assert main(["run", str(study), "--out", out]) == 2
     assert "the directory name is not valid UTF-8" in capsys.readouterr().err
+
+
+def test_seed_overrides_the_monte_carlo_seed_and_is_recorded(study, tmp_path, capsys):
+    assert main(["run", str(study), "--out", str(tmp_path / "file_seed"), "--format", "json"]) == 0
+    from_file = json.loads(capsys.readouterr().out)
+    assert main(["run", str(study), "--out", str(tmp_path / "seed_7"), "--format", "json", "--seed", "7"]) == 0
+    overridden = json.loads(capsys.readouterr().out)
+    assert from_file["seed"] == 2 and overridden["seed"] == 7
+    assert overridden["config"]["estimators"]["montecarlo"]["seed"] == 7
+
+    def montecarlo_sn(document):
+        return next(e for e in document["estimates"] if e["estimator"] == "montecarlo")["sn"]
+
+    assert montecarlo_sn(overridden) != montecarlo_sn(from_file)
+
+
+@pytest.mark.parametrize("value", ["-1", "1_0", "1.5", str(2**63)])
+def test_seed_must_be_a_whole_number_in_range(study, tmp_path, capsys, value):
+    with pytest.raises(SystemExit) as raised:
+        main(["run", str(study), "--out", str(tmp_path / "report"), f"--seed={value}"])
+    assert raised.value.code == 2
+    assert "argument --seed: expected a whole number in 0 .. 2**63 - 1" in capsys.readouterr().err
+    assert not (tmp_path / "report").exists()
+
+
+def test_seed_without_monte_carlo_is_refused(tmp_path, capsys):
+    path = tmp_path / "study.toml"
+    path.write_text(STUDY.replace("[estimators.montecarlo]\nsamples = 300\nseed = 2\n", ""), encoding="utf-8")
+    assert main(["run", str(path), "--out", str(tmp_path / "report"), "--seed", "3"]) == 2
+    assert "the study runs no Monte Carlo estimator" in capsys.readouterr().err
+    assert not (tmp_path / "report").exists()

@@ -11,17 +11,23 @@ from __future__ import annotations
 
 import argparse
 
+from robotol.cli._arguments import positive_integer
 from robotol.cli._output import add_format_option, print_json
-from robotol.design.assignment import DEFAULT_SEARCH_LIMIT, Assignment, choose_array
+from robotol.design.assignment import DEFAULT_SEARCH_LIMIT, Assignment, SearchLimitError, choose_array
 from robotol.design.catalogue import catalogue_names, get_array
 from robotol.design.interactions import interaction_table
 from robotol.errors import DesignError
+from robotol.files import parse_integer
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``arrays`` subcommand and its actions."""
     parser = subparsers.add_parser(
-        "arrays", help="orthogonal arrays: list, show, interaction tables, choose an array and assign columns"
+        "arrays",
+        help="orthogonal arrays: list, show, interaction tables, choose an array and assign columns",
+        description="The orthogonal-array catalogue: arrays list, arrays show NAME (1-based levels), arrays "
+        "interactions NAME (the triangular table), arrays choose --levels ... [--interactions ...] (the smallest "
+        "array that holds the factors with the interactions kept free, and its column assignment).",
     )
     actions = parser.add_subparsers(dest="arrays_action", metavar="ACTION")
     parser.set_defaults(handler=_missing_action)
@@ -47,7 +53,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     choose.add_argument(
         "--search-limit",
-        type=_positive_integer,
+        type=positive_integer,
         default=DEFAULT_SEARCH_LIMIT,
         metavar="N",
         help=f"most placements tried per array before the search stops with an error (default {DEFAULT_SEARCH_LIMIT})",
@@ -116,7 +122,7 @@ def _interactions(arguments: argparse.Namespace) -> int:
 
 def _parse_levels(text: str) -> list[int]:
     try:
-        levels = [int(part) for part in text.split(",") if part.strip()]
+        levels = [parse_integer(part) for part in text.split(",") if part.strip()]
     except ValueError:
         raise DesignError(f"--levels {text!r}: expected comma-separated integers >= 2, e.g. 2,2,3") from None
     if not levels or any(level < 2 for level in levels):
@@ -131,7 +137,7 @@ def _parse_interactions(text: str, factors: int) -> list[tuple[int, int]]:
             continue
         pieces = part.lower().split("x")
         try:
-            first, second = (int(piece) for piece in pieces)
+            first, second = (parse_integer(piece) for piece in pieces)
         except ValueError:
             raise DesignError(f"--interactions {part!r}: expected IxJ with 1-based factor numbers, e.g. 1x2") from None
         if not (1 <= first <= factors and 1 <= second <= factors) or first == second:
@@ -151,9 +157,14 @@ def _placement_text(assignment: Assignment) -> list[str]:
 
 def _choose(arguments: argparse.Namespace) -> int:
     levels = _parse_levels(arguments.levels)
-    assignment = choose_array(
-        levels, _parse_interactions(arguments.interactions, len(levels)), search_limit=arguments.search_limit
-    )
+    try:
+        assignment = choose_array(
+            levels, _parse_interactions(arguments.interactions, len(levels)), search_limit=arguments.search_limit
+        )
+    except SearchLimitError as error:
+        raise DesignError(
+            f"{error.problem}; raise it with --search-limit (now {error.limit}, e.g. --search-limit {error.limit * 10})"
+        ) from None
     if arguments.format == "json":
         print_json(
             {
@@ -196,13 +207,3 @@ def _choose(arguments: argparse.Namespace) -> int:
         for alias in assignment.aliases:
             print(f"  {alias.effect} = {' = '.join(alias.aliased_with)}")
     return 0
-
-
-def _positive_integer(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number >= 1, got {text!r}") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"expected a whole number >= 1, got {text!r}")
-    return value

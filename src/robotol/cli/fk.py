@@ -6,6 +6,7 @@ import argparse
 
 import numpy as np
 
+from robotol.cli._arguments import number
 from robotol.cli._output import add_format_option, print_json
 from robotol.errors import KinematicsError
 from robotol.kinematics import forward_kinematics, load_robot, rpy_angles
@@ -13,16 +14,23 @@ from robotol.kinematics import forward_kinematics, load_robot, rpy_angles
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``fk`` subcommand."""
-    parser = subparsers.add_parser("fk", help="forward kinematics: the end-effector pose at given joint values")
+    parser = subparsers.add_parser(
+        "fk",
+        help="forward kinematics: the end-effector pose at given joint values",
+        description="Print the end-effector pose (rotation matrix, position in the robot's length unit, roll-pitch-yaw "
+        "angles in degrees) of a built-in robot or a robot file at the given joint values. Revolute joints take "
+        "degrees, prismatic joints the robot's length unit; values outside the joint limits are refused.",
+    )
     parser.add_argument("robot", metavar="NAME", help="built-in robot name or path to a robot TOML file")
     parser.add_argument(
         "--joints-deg",
         dest="joints",
         metavar="J",
-        type=float,
+        type=number,
         nargs="+",
         required=True,
-        help="joint values: degrees for revolute joints, the robot's length unit for prismatic joints",
+        help="one value per joint: degrees for a revolute joint, the robot's length unit (robotol robots show NAME) "
+        "for a prismatic joint",
     )
     add_format_option(parser)
     parser.set_defaults(handler=_run)

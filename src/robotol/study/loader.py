@@ -7,24 +7,25 @@ Public names: ``StudyFile`` (frozen: ``origin``, ``path``, ``base_directory``, `
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import os
 import re
 import tomllib
 import types
 import typing
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from pydantic import BaseModel, ValidationError
 
 from robotol.errors import StudyFileError
-from robotol.files import read_bounded
+from robotol.files import decode_text, read_bounded
+from robotol.locate import line_of
 from robotol.study.checks import check_config
-from robotol.study.locate import line_of
 from robotol.study.problems import StudyProblem, format_value, located_error
 from robotol.study.schema import StudyConfig
+from robotol.toml_text import parse_toml
 
 MAX_FILE_BYTES = 16 * 2**20
 _TOML_LINE = re.compile(r"\(at line (\d+), column (\d+)\)")
@@ -51,7 +52,7 @@ _EXPECTED = {
 }
 
 
-@dataclass(frozen=True)
+@dataclasses.dataclass(frozen=True)
 class StudyFile:
     """A validated study and where it came from.
 
@@ -76,6 +77,22 @@ class StudyFile:
     text: str | None
     sha256: str | None
     config: StudyConfig
+
+    def with_montecarlo_seed(self, seed: int) -> StudyFile:
+        """This study with ``[estimators.montecarlo] seed`` replaced (``robotol run --seed``); the results record it.
+
+        Raises :class:`StudyFileError` when the study runs no Monte Carlo estimator or the seed is out of range.
+        """
+        montecarlo = self.config.estimators.montecarlo
+        if montecarlo is None:
+            raise StudyFileError(
+                f"{self.origin}: a Monte Carlo seed ({seed}) is given, but the study runs no Monte Carlo estimator"
+            )
+        if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**63:
+            raise StudyFileError(f"{self.origin}: Monte Carlo seed {seed!r}: expected a whole number in 0 .. 2**63 - 1")
+        replaced = montecarlo.model_copy(update={"seed": seed})
+        estimators = self.config.estimators.model_copy(update={"montecarlo": replaced})
+        return dataclasses.replace(self, config=self.config.model_copy(update={"estimators": estimators}))
 
     def error(self, path: typing.Sequence[str | int], message: str) -> StudyFileError:
         """A located one-line error about the key at ``path``."""
@@ -105,15 +122,10 @@ def read_study(path: str | os.PathLike[str]) -> StudyFile:
     except OSError as error:
         reason = error.strerror or str(error)
         raise StudyFileError(f"{origin}: cannot read the study file: {reason}") from None
-    if b"\x00" in data:
-        raise StudyFileError(f"{origin}: is a binary file, not a TOML study file")
     try:
-        text = data.decode("utf-8")
-    except UnicodeDecodeError as error:
-        raise StudyFileError(
-            f"{origin}: is not UTF-8 text (byte {error.start}: {data[error.start : error.start + 1]!r}); "
-            "a study file is TOML in UTF-8"
-        ) from None
+        text = decode_text(data, "a TOML study file")
+    except ValueError as error:
+        raise StudyFileError(f"{origin}: {error}") from None
     study = study_from_text(text, origin=origin, base_directory=file.resolve().parent)
     return StudyFile(
         origin=origin,
@@ -135,7 +147,7 @@ def study_from_text(text: str, *, origin: str, base_directory: str | os.PathLike
     if text.startswith("\ufeff"):
         text = text[1:]
     try:
-        mapping = tomllib.loads(text)
+        mapping = parse_toml(text)
     except tomllib.TOMLDecodeError as error:
         message = str(error)
         match = _TOML_LINE.search(message)
