@@ -91,7 +91,9 @@ def test_confidence_interval_and_progress(rhino):
     estimate = montecarlo_estimate(
         robot, cases, poses, samples=20_000, seed=2, chunk_samples=BLOCK_SAMPLES, progress=lambda *a: calls.append(a)
     )
-    assert calls == [(4096, 20_000), (8192, 20_000), (12288, 20_000), (16384, 20_000), (20_000, 20_000)]
+    scale = 2 * poses.count  # progress is in evaluations: cases x samples x poses
+    done = [4096, 8192, 12288, 16384, 20_000]
+    assert calls == [(scale * count, scale * 20_000) for count in done]
     assert np.all(estimate.sn_low < estimate.sn) and np.all(estimate.sn < estimate.sn_high)
     # Normal deviations, nearly linear response: y^2 ~ scaled chi-square, so se(ms)/ms ~ sqrt(2 / N) roughly.
     half_width = estimate.sn_high - estimate.sn
@@ -103,17 +105,18 @@ def test_confidence_interval_and_progress(rhino):
 
 
 def test_chunk_plan_respects_the_memory_budget():
-    from robotol.evaluate._batch import bytes_per_evaluation
+    from robotol.evaluate.budget import working_bytes
 
-    for cases, poses, budget in ((32, 1, 64 * 2**20), (2, 1, 64 * 2**20), (32, 3, 2**20)):
-        samples_per_chunk, group = chunk_plan(cases, poses, 5, budget)
-        assert samples_per_chunk % BLOCK_SAMPLES == 0 and 1 <= group <= cases
-        if group > 1 or samples_per_chunk > BLOCK_SAMPLES:  # one block of one case is the smallest chunk
-            assert samples_per_chunk * group * poses * bytes_per_evaluation(5) <= budget
-    assert chunk_plan(2, 1, 5, 64 * 2**20)[0] > BLOCK_SAMPLES
-    _, small_group = chunk_plan(1000, 10, 6, 2**20)
-    assert small_group < 1000
-    assert chunk_plan(4, 1, 2, 2**20, chunk_samples=5000) == (2 * BLOCK_SAMPLES, 4)
+    for cases, poses, budget in ((32, 1, 64 * 2**20), (2, 1, 64 * 2**20), (32, 3, 2**24), (8, 10_000, 2**26)):
+        plan = chunk_plan(cases, poses, 6, budget, samples=10 * BLOCK_SAMPLES)
+        for blocks, group, pose in plan.tasks():
+            evaluations = len(blocks) * BLOCK_SAMPLES * len(group) * len(pose)
+            assert working_bytes(evaluations, 6) <= budget or evaluations == BLOCK_SAMPLES
+    assert chunk_plan(2, 1, 5, 64 * 2**20).blocks_per_task > 1
+    assert chunk_plan(1000, 10, 6, 2**24).case_group < 1000
+    assert chunk_plan(8, 10_000, 6, 2**26).pose_chunk < 10_000  # poses are cut too
+    forced = chunk_plan(4, 1, 2, 2**24, chunk_samples=5000)
+    assert (forced.blocks_per_task, forced.case_group) == (2, 4)
 
 
 def test_bad_options(planar):

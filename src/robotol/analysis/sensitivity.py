@@ -23,6 +23,7 @@ Public names: ``SobolIndices``, ``sobol_indices``, ``RankAgreement``, ``rank_agr
 
 from __future__ import annotations
 
+import concurrent.futures
 import itertools
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -33,12 +34,13 @@ from scipy import stats
 from robotol.design.experiment import scaled_deviations
 from robotol.design.factors import parameter_flat_indices
 from robotol.errors import RobotolError, UnknownNameError
+from robotol.evaluate.batch import evaluate_deviations
+from robotol.evaluate.budget import DEFAULT_MEMORY_BYTES, evaluations_within
+from robotol.evaluate.engine import run_tasks
 from robotol.evaluate.poses import NominalPoses
-from robotol.evaluate.responses import check_response, response_errors, response_unit
-from robotol.kinematics import forward_kinematics
+from robotol.evaluate.responses import check_response, response_unit
 
 SOBOL_DISTRIBUTIONS: tuple[str, ...] = ("normal", "uniform", "truncated-normal")
-_CHUNK_EVALUATIONS = 200_000  # deviation sets x poses per forward-kinematics call (bounded memory)
 
 
 @dataclass(frozen=True)
@@ -101,6 +103,13 @@ def _readonly(array: np.ndarray) -> np.ndarray:
     return result
 
 
+def _sobol_task(robot, indices, deviations: np.ndarray, poses: NominalPoses, response: str, metric: str) -> np.ndarray:
+    """Errors (m, P) of the (m, F) factor deviations at every pose."""
+    return evaluate_deviations(
+        robot, poses, scaled_deviations(robot, indices, deviations, np.ones(deviations.shape[1])), response, metric
+    )
+
+
 def sobol_indices(
     robot,
     poses: NominalPoses,
@@ -113,6 +122,8 @@ def sobol_indices(
     k: float = 1.0,
     samples: int = 4096,
     seed: int = 0,
+    memory_bytes: int = DEFAULT_MEMORY_BYTES,
+    executor: concurrent.futures.Executor | None = None,
 ) -> SobolIndices:
     """First-order and total Sobol indices of the pose error at every pose.
 
@@ -134,6 +145,10 @@ def sobol_indices(
         Base sample count ``n``, a power of two >= 64 (scipy's Sobol' sequence).
     seed : int
         Seed of the sampling (the same seed gives identical indices).
+    memory_bytes : int
+        Working-memory budget of one task of deviation sets (:mod:`robotol.evaluate.budget`).
+    executor : concurrent.futures.Executor, optional
+        Runs the tasks; each error is computed on its own, so the indices do not depend on it.
     """
     response, metric = check_response(response, orientation_metric)
     names = tuple(parameters)
@@ -143,18 +158,22 @@ def sobol_indices(
     if not isinstance(samples, int | np.integer) or samples < 64 or samples & (samples - 1):
         raise RobotolError(f"samples = {samples!r} must be a power of two >= 64")
     indices = parameter_flat_indices(robot, names)
-    unit_multipliers = np.ones(len(names))
 
     def error_of(deviation_matrix: np.ndarray) -> np.ndarray:
         # scipy passes (F, m) deviations and wants (outputs, m): one output per pose.
         columns = deviation_matrix.shape[1]
         result = np.empty((poses.count, columns))
-        chunk = max(1, _CHUNK_EVALUATIONS // poses.count)
-        for start in range(0, columns, chunk):
-            block = deviation_matrix[:, start : start + chunk].T  # (m, F)
-            deviations = scaled_deviations(robot, indices, block, unit_multipliers)  # (m, n, 4)
-            batch = forward_kinematics(robot, poses.joints, deviations[:, np.newaxis])
-            result[:, start : start + chunk] = response_errors(poses, batch, response, metric or "rpy").T
+        chunk = max(1, evaluations_within(memory_bytes, robot.n_joints) // poses.count)
+        starts = range(0, columns, chunk)
+        tasks = [
+            (robot, indices, deviation_matrix[:, start : start + chunk].T, poses, response, metric or "rpy")
+            for start in starts
+        ]
+
+        def place(index: int, errors: np.ndarray) -> None:
+            result[:, starts[index] : starts[index] + chunk] = errors.T
+
+        run_tasks(_sobol_task, tasks, place, executor=executor)
         return result
 
     dists = _distributions(values, distribution, float(k))

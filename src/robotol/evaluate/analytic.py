@@ -13,7 +13,7 @@ whose norm is the angle) in degrees. Cost: one parameter-Jacobian evaluation per
 Public names
 ------------
 ``analytic_estimate(robot, cases, poses, *, distribution="normal", k=1.0, correlation=None,
-response="position", orientation_metric="rpy") -> AnalyticEstimate``;
+response="position", orientation_metric="rpy", memory_bytes=...) -> AnalyticEstimate``;
 ``deviation_variances(tolerances, distribution, k) -> ndarray (cases, F)``;
 ``deviation_covariances(variances, correlation) -> ndarray (cases, F, F)``; ``check_correlation(correlation, F)``;
 ``response_jacobian(robot, poses, response, metric) -> ndarray (P, 3, 4n)``.
@@ -26,6 +26,8 @@ import numpy as np
 from robotol.design.factors import ToleranceCases, parameter_flat_indices
 from robotol.design.inner import InnerDesign
 from robotol.errors import RobotolError
+from robotol.evaluate.batch import pose_range
+from robotol.evaluate.budget import DEFAULT_MEMORY_BYTES, rows_within
 from robotol.evaluate.distributions import check_distribution, second_moment
 from robotol.evaluate.poses import NominalPoses
 from robotol.evaluate.responses import check_response, response_unit
@@ -84,6 +86,7 @@ def analytic_estimate(
     correlation: np.ndarray | None = None,
     response: str = "position",
     orientation_metric: str = "rpy",
+    memory_bytes: int = DEFAULT_MEMORY_BYTES,
 ) -> AnalyticEstimate:
     """Per-case, per-pose S/N from first-order propagation.
 
@@ -100,6 +103,8 @@ def analytic_estimate(
         Correlation matrix of the deviations (default: independent).
     response, orientation_metric
         As in :func:`robotol.evaluate.responses.response_errors`.
+    memory_bytes : int
+        Working-memory budget: the poses are taken in runs that fit it (:mod:`robotol.evaluate.budget`).
 
     Returns
     -------
@@ -112,11 +117,17 @@ def analytic_estimate(
     factors = tolerances.shape[1]
     matrix = check_correlation(correlation, factors)
     indices = parameter_flat_indices(robot, cases.parameters)
-    jacobian = response_jacobian(robot, poses, response, metric)[..., indices]  # (P, 3, F)
-    gram = np.einsum("pif,pig->pfg", jacobian, jacobian)  # J^T J per pose
     variances = deviation_variances(tolerances, distribution, k)
     covariance = deviation_covariances(variances, matrix)
-    mean_square = np.einsum("pfg,cfg->cp", gram, covariance)
+    mean_square = np.empty((tolerances.shape[0], poses.count))
+    # Per pose: the full Jacobian (3 x 4n), its toleranced columns' Gram matrix (F x F) and the cases' values.
+    pose_bytes = 8 * (2 * 3 * 4 * robot.n_joints + 2 * factors * factors + tolerances.shape[0])
+    step = rows_within(memory_bytes, pose_bytes)
+    for start in range(0, poses.count, step):
+        part = pose_range(poses, start, min(start + step, poses.count))
+        jacobian = response_jacobian(robot, part, response, metric)[..., indices]  # (P, 3, F)
+        gram = np.einsum("pif,pig->pfg", jacobian, jacobian)  # J^T J per pose
+        mean_square[:, start : start + part.count] = np.einsum("pfg,cfg->cp", gram, covariance)
     return AnalyticEstimate(
         method="analytic",
         response=response,

@@ -31,8 +31,10 @@ memory_bytes=..., chunk_samples=None, progress=None, limit=None, spec_poses=None
 
 from __future__ import annotations
 
+import concurrent.futures
 import math
 from collections.abc import Callable
+from dataclasses import dataclass
 
 import numpy as np
 from scipy import special
@@ -41,9 +43,17 @@ from robotol.design.experiment import scaled_deviations
 from robotol.design.factors import ToleranceCases, parameter_flat_indices
 from robotol.design.inner import InnerDesign
 from robotol.errors import RobotolError
-from robotol.evaluate._batch import DEFAULT_MEMORY_BYTES, bytes_per_evaluation, check_memory, evaluate_deviations
+from robotol.evaluate.batch import evaluate_deviations, pose_range
+from robotol.evaluate.budget import DEFAULT_MEMORY_BYTES, TaskPlan, check_memory, plan_tasks
 from robotol.evaluate.distributions import check_distribution, standard_multipliers
-from robotol.evaluate.population import PopulationAccumulator, population_statistics
+from robotol.evaluate.engine import executor_workers, run_tasks
+from robotol.evaluate.population import (
+    HistogramBins,
+    PopulationAccumulator,
+    PopulationPiece,
+    population_piece,
+    population_statistics,
+)
 from robotol.evaluate.poses import NominalPoses
 from robotol.evaluate.responses import check_response, response_unit
 from robotol.evaluate.results import MonteCarloEstimate
@@ -54,35 +64,131 @@ BLOCK_SAMPLES = 4096
 
 
 def chunk_plan(
-    cases: int, poses: int, n_joints: int, memory_bytes: int, chunk_samples: int | None = None
-) -> tuple[int, int]:
-    """Samples per chunk (a multiple of :data:`BLOCK_SAMPLES`) and cases evaluated together.
+    cases: int,
+    poses: int,
+    n_joints: int,
+    memory_bytes: int,
+    chunk_samples: int | None = None,
+    *,
+    samples: int | None = None,
+    min_tasks: int = 1,
+) -> TaskPlan:
+    """The task plan of a Monte Carlo run (:func:`robotol.evaluate.budget.plan_tasks` with :data:`BLOCK_SAMPLES`).
 
-    With ``chunk_samples`` given it is rounded up to whole blocks and all cases are evaluated together; otherwise
-    both follow the memory budget (cases are split into groups only when one block of all cases exceeds it).
+    ``samples`` defaults to a number large enough that the plan is limited by the budget alone.
     """
-    per_evaluation = bytes_per_evaluation(n_joints) * poses
-    if chunk_samples is not None:
-        if not isinstance(chunk_samples, int | np.integer) or chunk_samples < 1:
-            raise RobotolError(f"chunk_samples must be a positive integer; got {chunk_samples!r}")
-        return BLOCK_SAMPLES * math.ceil(int(chunk_samples) / BLOCK_SAMPLES), cases
-    group = max(1, min(cases, memory_bytes // (per_evaluation * BLOCK_SAMPLES)))
-    blocks = max(1, memory_bytes // (per_evaluation * BLOCK_SAMPLES * group))
-    return blocks * BLOCK_SAMPLES, group
+    total = samples if samples is not None else BLOCK_SAMPLES * 2**20
+    return plan_tasks(
+        cases, total, poses, n_joints, memory_bytes, BLOCK_SAMPLES, chunk_samples=chunk_samples, min_tasks=min_tasks
+    )
 
 
 def _block_draws(
-    seed: int, block: int, count: int, factors: int, cases: int, common: bool, distribution: str, k: float
+    seed: int, block: int, count: int, factors: int, cases: range, common: bool, distribution: str, k: float
 ) -> np.ndarray:
-    """Multipliers of one block: (count, F) when common, else (cases, count, F)."""
+    """Multipliers of one block: (count, F) when common, else (len(cases), count, F)."""
     if common:
         rng = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(block,)))
         return standard_multipliers(distribution, k, rng, (BLOCK_SAMPLES, factors))[:count]
-    draws = np.empty((cases, count, factors))
-    for case in range(cases):
+    draws = np.empty((len(cases), count, factors))
+    for row, case in enumerate(cases):
         rng = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(case, block)))
-        draws[case] = standard_multipliers(distribution, k, rng, (BLOCK_SAMPLES, factors))[:count]
+        draws[row] = standard_multipliers(distribution, k, rng, (BLOCK_SAMPLES, factors))[:count]
     return draws
+
+
+@dataclass(frozen=True, eq=False)
+class _Work:
+    """What every task of one Monte Carlo run shares (pickled to the workers with each task)."""
+
+    robot: object
+    tolerances: np.ndarray
+    indices: np.ndarray
+    samples: int
+    seed: int
+    common: bool
+    distribution: str
+    k: float
+    response: str
+    orientation_metric: str
+    bins: HistogramBins | None
+    store: bool
+
+
+@dataclass(frozen=True, eq=False)
+class _TaskResult:
+    """Per block, the sums of y, y^2, y^4 (blocks, 3, group, poses); and the population pieces per block."""
+
+    sums: np.ndarray
+    pieces: tuple[PopulationPiece, ...] | None
+
+
+def _montecarlo_task(
+    work: _Work, poses: NominalPoses, spec_poses: np.ndarray, blocks: range, cases: range
+) -> _TaskResult:
+    """Evaluate sample ``blocks`` of ``cases`` at ``poses`` and reduce each block on its own."""
+    counts = [min(BLOCK_SAMPLES, work.samples - block * BLOCK_SAMPLES) for block in blocks]
+    factors = work.tolerances.shape[1]
+    draws = [
+        _block_draws(work.seed, block, count, factors, cases, work.common, work.distribution, work.k)
+        for block, count in zip(blocks, counts, strict=True)
+    ]
+    multipliers = np.concatenate(draws, axis=0 if work.common else 1)
+    tolerances = work.tolerances[cases.start : cases.stop, np.newaxis, :]
+    deviations = scaled_deviations(work.robot, work.indices, tolerances, multipliers)
+    errors = evaluate_deviations(work.robot, poses, deviations, work.response, work.orientation_metric)
+    sums = np.empty((len(counts), 3, len(cases), poses.count))
+    pieces = []
+    offset = 0
+    for position, count in enumerate(counts):
+        # One contiguous block, summed along its last axis: identical however the tasks were cut.
+        block = np.ascontiguousarray(np.moveaxis(errors[:, offset : offset + count, :], 1, -1))
+        square = block * block
+        np.sum(block, axis=-1, out=sums[position, 0])
+        np.sum(square, axis=-1, out=sums[position, 1])
+        square *= square
+        np.sum(square, axis=-1, out=sums[position, 2])
+        del square
+        if work.bins is not None:
+            pieces.append(population_piece(block, work.bins, spec_poses, store=work.store))
+        offset += count
+    return _TaskResult(sums=sums, pieces=tuple(pieces) if work.bins is not None else None)
+
+
+class _Merge:
+    """Folds task results into the run's sums and population in task order: a fixed tree, block by block.
+
+    The tasks of one (blocks, cases) row run over the poses in order; the worst spec pose per robot is their
+    running maximum (exact), counted once the row's last pose run is in.
+    """
+
+    def __init__(self, tasks: list, poses: int, sums: np.ndarray, population: PopulationAccumulator | None) -> None:
+        self.tasks = tasks
+        self.poses = poses
+        self.sums = sums
+        self.population = population
+        self.worst: list[np.ndarray] = []
+
+    def __call__(self, index: int, result: _TaskResult) -> None:
+        blocks, cases, poses = self.tasks[index]
+        cells = (slice(cases.start, cases.stop), slice(poses.start, poses.stop))
+        for position in range(len(blocks)):
+            for moment in range(3):
+                self.sums[moment][cells] += result.sums[position, moment]
+        if self.population is None or result.pieces is None:
+            return
+        first = blocks.start * BLOCK_SAMPLES
+        for position, piece in enumerate(result.pieces):
+            self.population.add_piece(cases, poses, first, piece)
+            first += piece.worst.shape[1]
+            if poses.start == 0:
+                self.worst.append(piece.worst)
+            else:
+                np.maximum(self.worst[position], piece.worst, out=self.worst[position])
+        if poses.stop == self.poses:
+            for block_worst in self.worst:
+                self.population.add_worst(cases, block_worst)
+            self.worst = []
 
 
 def _check_options(samples, seed, confidence) -> tuple[int, int, float]:
@@ -115,6 +221,7 @@ def montecarlo_estimate(
     limit: float | None = None,
     spec_poses: np.ndarray | None = None,
     population_bytes: int = DEFAULT_MEMORY_BYTES,
+    executor: concurrent.futures.Executor | None = None,
 ) -> MonteCarloEstimate:
     """Per-case, per-pose S/N from ``samples`` sampled deviation sets per case.
 
@@ -138,11 +245,11 @@ def montecarlo_estimate(
     confidence : float
         Level of the S/N interval.
     memory_bytes : int
-        Working-memory budget of one chunk.
+        Working-memory budget of one task (samples x cases x poses; :mod:`robotol.evaluate.budget`).
     chunk_samples : int, optional
-        Force the chunk length (rounded up to whole blocks); results do not depend on it.
+        Force the samples per task (rounded up to whole blocks); results do not depend on it.
     progress : callable, optional
-        Called as ``progress(done, total)`` with samples per case done and ``samples``, after each chunk.
+        Called as ``progress(done, total)`` in forward-kinematics evaluations, after each task.
     limit : float, optional
         Upper spec limit on the error (response unit); given, ``population`` holds the population statistics.
     spec_poses : ndarray (P,) bool, optional
@@ -151,6 +258,9 @@ def montecarlo_estimate(
         The whole population is kept for exact quantiles when cases x samples x poses floats fit this budget;
         otherwise (0: always) quantiles come from fine histograms. Separate from ``memory_bytes`` so that the
         chunking never changes a result.
+    executor : concurrent.futures.Executor, optional
+        Runs the tasks (a process pool, a dask client's executor); the results are bit-identical to the serial
+        run (:mod:`robotol.evaluate.engine`).
 
     Returns
     -------
@@ -164,44 +274,65 @@ def montecarlo_estimate(
     if not isinstance(population_bytes, int | np.integer) or population_bytes < 0:
         raise RobotolError(f"population_bytes must be a non-negative integer; got {population_bytes!r}")
     tolerances = np.asarray(cases.tolerances)
-    case_count, factors = tolerances.shape
+    case_count = tolerances.shape[0]
     indices = parameter_flat_indices(robot, cases.parameters)
-    per_chunk, group = chunk_plan(case_count, poses.count, robot.n_joints, memory_bytes, chunk_samples)
     common = bool(common_random_numbers)
+    plan = chunk_plan(
+        case_count,
+        poses.count,
+        robot.n_joints,
+        memory_bytes,
+        chunk_samples,
+        samples=samples,
+        min_tasks=4 * executor_workers(executor) if executor is not None else 1,
+    )
     sums = np.zeros((3, case_count, poses.count))  # sum of y, y^2, y^4
     population = None
     if limit is not None:
         population = PopulationAccumulator(
             case_count, samples, poses.count, limit, spec_poses, memory_bytes=population_bytes
         )
-    blocks = math.ceil(samples / BLOCK_SAMPLES)
-    blocks_per_chunk = per_chunk // BLOCK_SAMPLES
-    for first_block in range(0, blocks, blocks_per_chunk):
-        chunk_blocks = range(first_block, min(first_block + blocks_per_chunk, blocks))
-        counts = [min(BLOCK_SAMPLES, samples - block * BLOCK_SAMPLES) for block in chunk_blocks]
-        draws = [
-            _block_draws(seed, block, count, factors, case_count, common, distribution, k)
-            for block, count in zip(chunk_blocks, counts, strict=True)
-        ]
-        multipliers = np.concatenate(draws, axis=0 if common else 1)
-        for start in range(0, case_count, group):
-            stop = min(start + group, case_count)
-            part = multipliers if common else multipliers[start:stop]
-            deviations = scaled_deviations(robot, indices, tolerances[start:stop, np.newaxis, :], part)
-            errors = evaluate_deviations(robot, poses, deviations, response, orientation_metric)
-            offset = 0
-            for count in counts:
-                # One contiguous block, summed along its last axis: identical however the chunks were cut.
-                block = np.ascontiguousarray(np.moveaxis(errors[:, offset : offset + count, :], 1, -1))
-                square = block * block
-                sums[0, start:stop] += np.sum(block, axis=-1)
-                sums[1, start:stop] += np.sum(square, axis=-1)
-                sums[2, start:stop] += np.sum(square * square, axis=-1)
-                if population is not None:
-                    population.add(start, block)
-                offset += count
+    work = _Work(
+        robot=robot,
+        tolerances=tolerances,
+        indices=indices,
+        samples=samples,
+        seed=seed,
+        common=common,
+        distribution=distribution,
+        k=k,
+        response=response,
+        orientation_metric=orientation_metric,
+        bins=None if population is None else population.bins,
+        store=population is not None and population.stored is not None,
+    )
+    mask = np.ones(poses.count, dtype=bool) if population is None else population.spec_poses
+    tasks = plan.tasks()
+    arguments = [
+        (work, pose_range(poses, pose.start, pose.stop), mask[pose.start : pose.stop], blocks, group)
+        for blocks, group, pose in tasks
+    ]
+    weights = [
+        len(group) * len(pose) * (min(samples, blocks.stop * BLOCK_SAMPLES) - blocks.start * BLOCK_SAMPLES)
+        for blocks, group, pose in tasks
+    ]
+    total = case_count * samples * poses.count
+    done = 0
+
+    def advance(weight: int) -> None:
+        nonlocal done
+        done += weight
         if progress is not None:
-            progress(min(samples, chunk_blocks.stop * BLOCK_SAMPLES), samples)
+            progress(done, total)
+
+    run_tasks(
+        _montecarlo_task,
+        arguments,
+        _Merge(tasks, poses.count, sums, population),
+        executor=executor,
+        weights=weights,
+        progress=advance,
+    )
     mean_error, mean_square, mean_fourth = sums / samples
     variance = np.maximum(mean_fourth - mean_square**2, 0.0) * samples / (samples - 1)
     standard_error = np.sqrt(variance / samples)

@@ -23,7 +23,8 @@ Derived statistics (:func:`population_statistics`):
 Public names
 ------------
 ``QUANTILE_LEVELS``, ``HistogramBins``, ``PopulationCounts``, ``population_counts(errors, limit, spec_poses,
-bins)``, ``PopulationAccumulator``, ``PopulationStatistics``, ``population_statistics(...)``,
+bins)``, ``PopulationPiece``, ``population_piece(per_pose, bins, spec_poses, store=...)``,
+``PopulationAccumulator``, ``PopulationStatistics``, ``population_statistics(...)``,
 ``clopper_pearson(within, samples, confidence)``, ``capability_index(limit, mean, standard_deviation)``.
 """
 
@@ -214,6 +215,52 @@ def _pose_major_counts(per_pose: np.ndarray, bins: HistogramBins, mask: np.ndarr
     )
 
 
+@dataclass(frozen=True, eq=False)
+class PopulationPiece:
+    """The counts of one task's errors: n robots of a group of cases at a run of poses.
+
+    Attributes
+    ----------
+    within : ndarray (group, poses) int64
+    histogram : ndarray (group, poses, bins.count + 2) int64
+    maximum, minimum : ndarray (group, poses)
+    worst : ndarray (group, n)
+        Per robot, the largest error over this run's spec poses (-inf when the run holds none); the worst over
+        every spec pose is the maximum over the runs, exact in any order.
+    stored : ndarray (group, poses, n) or None
+        The errors themselves, when the whole population is kept.
+    """
+
+    within: np.ndarray
+    histogram: np.ndarray
+    maximum: np.ndarray
+    minimum: np.ndarray
+    worst: np.ndarray
+    stored: np.ndarray | None
+
+
+def population_piece(
+    per_pose: np.ndarray, bins: HistogramBins, spec_poses: np.ndarray, *, store: bool
+) -> PopulationPiece:
+    """Count errors laid out (group, poses, n), robots along the last axis; ``spec_poses`` (poses,) bool."""
+    per_pose = np.ascontiguousarray(per_pose)
+    mask = np.asarray(spec_poses, dtype=bool)
+    group, _, robots = per_pose.shape
+    if not mask.any():
+        worst = np.full((group, robots), -np.inf)
+    else:
+        worst = np.max(per_pose if mask.all() else per_pose[:, mask], axis=1)
+    empty = robots == 0
+    return PopulationPiece(
+        within=np.sum(per_pose <= bins.limit, axis=2, dtype=np.int64),
+        histogram=_bincount(bins.index(per_pose), bins.count + 2),
+        maximum=np.full(per_pose.shape[:2], -np.inf) if empty else np.max(per_pose, axis=2),
+        minimum=np.full(per_pose.shape[:2], np.inf) if empty else np.min(per_pose, axis=2),
+        worst=worst,
+        stored=per_pose if store else None,
+    )
+
+
 class PopulationAccumulator:
     """Counts a population piece by piece, keeping the whole population too while it fits ``memory_bytes``.
 
@@ -255,26 +302,42 @@ class PopulationAccumulator:
         self.stored = np.empty((cases, poses, samples)) if keep else None
 
     def add(self, start: int, per_pose: np.ndarray) -> None:
-        """Add the errors of the next n robots of cases ``start`` .. ``start + group - 1``.
+        """Add the errors of the next n robots of cases ``start`` .. ``start + group - 1``, at every pose.
 
         ``per_pose`` is laid out (group, P, n), robots along the last axis (as the Monte Carlo loop sums them).
         Pieces of a case must arrive in robot order (the stored population and the float sums depend on it).
         """
-        piece = _pose_major_counts(np.ascontiguousarray(per_pose), self.bins, self.spec_poses)
-        stop = start + per_pose.shape[0]
-        self.within[start:stop] += piece.within
-        self.within_all[start:stop] += piece.within_all
-        self.histogram[start:stop] += piece.histogram
-        self.worst_histogram[start:stop] += piece.worst_histogram
-        np.maximum(self.maximum[start:stop], piece.maximum, out=self.maximum[start:stop])
-        np.minimum(self.minimum[start:stop], piece.minimum, out=self.minimum[start:stop])
-        self.worst_sum[start:stop] += piece.worst_sum
-        self.worst_square_sum[start:stop] += piece.worst_square_sum
-        if self.stored is not None:
-            for offset in range(per_pose.shape[0]):
-                first = self.filled[start + offset]
-                self.stored[start + offset, :, first : first + per_pose.shape[2]] = per_pose[offset]
-        self.filled[start:stop] += per_pose.shape[2]
+        cases = range(start, start + per_pose.shape[0])
+        piece = population_piece(per_pose, self.bins, self.spec_poses, store=self.stored is not None)
+        self.add_piece(cases, range(self.spec_poses.size), int(self.filled[start]), piece)
+        self.add_worst(cases, piece.worst)
+
+    def add_piece(self, cases: range, poses: range, first_sample: int, piece: PopulationPiece) -> None:
+        """Add the per-pose counts of one piece (robots ``first_sample`` onwards of ``cases``, at ``poses``).
+
+        Every operation here is exact (integers, maximum, minimum, copies), so pieces may come in any order.
+        """
+        cells = (slice(cases.start, cases.stop), slice(poses.start, poses.stop))
+        self.within[cells] += piece.within
+        self.histogram[cells] += piece.histogram
+        np.maximum(self.maximum[cells], piece.maximum, out=self.maximum[cells])
+        np.minimum(self.minimum[cells], piece.minimum, out=self.minimum[cells])
+        if self.stored is not None and piece.stored is not None:
+            robots = slice(first_sample, first_sample + piece.stored.shape[2])
+            self.stored[cases.start : cases.stop, poses.start : poses.stop, robots] = piece.stored
+
+    def add_worst(self, cases: range, worst: np.ndarray) -> None:
+        """Add the worst spec pose's error of the next robots of ``cases``, (group, n), over every spec pose.
+
+        The float sums are added in call order: call once per block, in block order.
+        """
+        rows = slice(cases.start, cases.stop)
+        length = self.bins.count + 2
+        self.within_all[rows] += np.sum(worst <= self.bins.limit, axis=1, dtype=np.int64)
+        self.worst_histogram[rows] += _bincount(self.bins.index(worst), length)
+        self.worst_sum[rows] += np.sum(worst, axis=1)
+        self.worst_square_sum[rows] += np.sum(worst * worst, axis=1)
+        self.filled[rows] += worst.shape[1]
 
     def total(self) -> PopulationCounts:
         """The counts of every case (all cases must be complete)."""

@@ -30,6 +30,7 @@ import numpy as np
 from scipy.optimize import minimize
 
 from robotol.errors import DesignError, RobotolError, UnknownNameError
+from robotol.evaluate.budget import DEFAULT_MEMORY_BYTES, rows_within
 from robotol.evaluate.sn import sn_from_mean_square
 from robotol.optimize.costs import FactorCost
 from robotol.optimize.model import MeanSquareModel, Target
@@ -213,8 +214,10 @@ def _exhaustive(model: MeanSquareModel, costs: Sequence[FactorCost], target: Tar
     ceiling = target.max_mean_square * (1.0 + 1e-12)
     best = None  # (cost, sn, index)
     fronts = []
-    for start in range(0, size, _CHUNK):
-        index = np.arange(start, min(start + _CHUNK, size))
+    # A chunk's per-pose mean squares grow with the poses: the memory budget caps the combinations per chunk.
+    chunk = min(_CHUNK, rows_within(DEFAULT_MEMORY_BYTES, 8 * (2 * model.poses + 4 * len(costs) + 8)))
+    for start in range(0, size, chunk):
+        index = np.arange(start, min(start + chunk, size))
         digits = np.unravel_index(index, shape)
         tolerances = np.column_stack([costs[f].grades[digits[f]] for f in range(len(costs))])
         cost = np.sum([grade_costs[f][digits[f]] for f in range(len(costs))], axis=0)

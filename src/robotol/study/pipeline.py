@@ -146,7 +146,7 @@ def _estimate(
             response=response,
             orientation_metric=metric,
             confidence=section.confidence,
-            progress=progress.partial(cases.cases * poses.count),
+            progress=progress.partial(1),
             limit=None if limit is None else limit.limit,
             spec_poses=None if limit is None else limit.spec_poses,
         )

@@ -1,0 +1,53 @@
+"""The one evaluation of "these deviations at these poses", chunked under the memory budget.
+
+Public names: ``evaluate_deviations(robot, poses, deviations, response, orientation_metric)``, ``pose_range(poses,
+start, stop)``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from robotol.evaluate.budget import KINEMATICS_CHUNK
+from robotol.evaluate.poses import NominalPoses
+from robotol.evaluate.responses import response_errors
+from robotol.kinematics import forward_kinematics
+
+
+def pose_range(poses: NominalPoses, start: int, stop: int) -> NominalPoses:
+    """The nominal poses ``start`` .. ``stop - 1`` (views, no copies)."""
+    if start == 0 and stop == poses.count:
+        return poses
+    return NominalPoses(
+        names=poses.names[start:stop],
+        joints=poses.joints[start:stop],
+        position=poses.position[start:stop],
+        rotation=poses.rotation[start:stop],
+    )
+
+
+def evaluate_deviations(
+    robot, poses: NominalPoses, deviations: np.ndarray, response: str, orientation_metric: str
+) -> np.ndarray:
+    """Errors (..., P) of the deviation sets (..., n, 4), each at every nominal pose.
+
+    Forward kinematics runs on sub-batches of about :data:`robotol.evaluate.budget.KINEMATICS_CHUNK` evaluations
+    written into the result, so the working memory beyond the result is fixed. Each evaluation is element-wise
+    arithmetic, so the errors do not depend on how the batch is cut.
+    """
+    deviations = np.asarray(deviations, dtype=float)
+    lead = deviations.shape[:-2]
+    flat = deviations.reshape(-1, *deviations.shape[-2:])
+    errors = np.empty((flat.shape[0], poses.count))
+    pose_step = max(1, min(poses.count, KINEMATICS_CHUNK))
+    rows = max(1, KINEMATICS_CHUNK // pose_step)
+    for first_pose in range(0, poses.count, pose_step):
+        part = pose_range(poses, first_pose, min(first_pose + pose_step, poses.count))
+        for start in range(0, flat.shape[0], rows):
+            stop = min(start + rows, flat.shape[0])
+            batch = flat[start:stop, np.newaxis]
+            pose_batch = forward_kinematics(robot, part.joints, batch, chunk_size=rows * pose_step)
+            errors[start:stop, first_pose : first_pose + part.count] = response_errors(
+                part, pose_batch, response, orientation_metric
+            )
+    return errors.reshape(*lead, poses.count)
