@@ -18,10 +18,13 @@ from __future__ import annotations
 
 import argparse
 
+from robotol.cli._engine import add_engine_options, study_executor
 from robotol.cli._output import add_format_option, print_json
 from robotol.errors import InfeasibleTargetError
 from robotol.report.optimize_text import infeasible_message, optimization_document, optimization_text
-from robotol.study.optimize_section import optimize_study
+from robotol.study.loader import read_study
+from robotol.study.optimize_section import optimize_evaluations, optimize_study
+from robotol.study.resolve import resolve_study
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -33,12 +36,15 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "result by Monte Carlo, and give the Pareto front of cost against S/N and a Sobol cross-check.",
     )
     parser.add_argument("study", metavar="study.toml", help="a study file with an [optimize] section")
+    add_engine_options(parser)
     add_format_option(parser)
     parser.set_defaults(handler=_run)
 
 
 def _run(arguments: argparse.Namespace) -> int:
-    result = optimize_study(arguments.study)
+    study = read_study(arguments.study)
+    with study_executor(arguments, optimize_evaluations(resolve_study(study))) as executor:
+        result = optimize_study(study, executor=executor)
     if not result.feasible:
         raise InfeasibleTargetError(infeasible_message(result))
     data = optimization_document(result)

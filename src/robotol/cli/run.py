@@ -1,4 +1,5 @@
-"""``robotol run STUDY.toml --out DIR [--format json] [--force]``: run a study and write its report."""
+"""``robotol run STUDY.toml --out DIR [--format json] [--force] [--workers N | --scheduler ADDRESS]``: run a study
+and write its report."""
 
 from __future__ import annotations
 
@@ -7,9 +8,10 @@ from pathlib import Path
 
 from robotol.atomic import InputFile, check_output_directory
 from robotol.cli._arguments import seed
+from robotol.cli._engine import add_engine_options, study_executor
 from robotol.cli._output import add_format_option, print_json
 from robotol.report import findings, progress_for, write_study_report
-from robotol.study import StudyFile, read_study, result_to_json_data, run_study
+from robotol.study import StudyFile, load_study, planned_evaluations, read_study, result_to_json_data, run_study
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -39,6 +41,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         metavar="N",
         help="Monte Carlo seed, replacing [estimators.montecarlo] seed of the study file (recorded in results.json)",
     )
+    add_engine_options(parser)
     add_format_option(parser)
     parser.set_defaults(handler=run_command)
 
@@ -67,7 +70,8 @@ def run_command(arguments: argparse.Namespace) -> int:
     check_output_directory(out, force=arguments.force, inputs=inputs)
     progress = progress_for()
     try:
-        result = run_study(study, progress=progress)
+        with study_executor(arguments, planned_evaluations(load_study(study))) as executor:
+            result = run_study(study, progress=progress, executor=executor)
     finally:
         if progress is not None:
             progress.close()

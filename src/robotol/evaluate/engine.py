@@ -34,7 +34,13 @@ def executor_workers(executor: concurrent.futures.Executor | None) -> int:
     """Workers of an executor, as far as it says (1 without an executor, 4 when it does not say)."""
     if executor is None:
         return 1
-    workers = getattr(executor, "workers", None) or getattr(executor, "_max_workers", None)
+    workers = getattr(executor, "_max_workers", None)  # concurrent.futures pools
+    client = getattr(executor, "_client", None)  # a dask.distributed ClientExecutor: its client's threads
+    if workers is None and client is not None and hasattr(client, "nthreads"):
+        try:
+            workers = sum(client.nthreads().values())
+        except Exception:  # a client that cannot answer still runs tasks: fall back to the default
+            workers = None
     return int(workers) if isinstance(workers, int) and workers > 0 else 4
 
 
@@ -80,7 +86,7 @@ def run_tasks(
         if progress is not None:
             progress(weights[index])
 
-    if executor is None:
+    if executor is None or len(tasks) == 1:  # one task gains nothing from shipping it elsewhere
         for index, arguments in enumerate(tasks):
             merged(index, function(*arguments))
         return

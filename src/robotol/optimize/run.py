@@ -13,6 +13,7 @@ Public names: ``OptimizationSettings``, ``MonteCarloConfirmation``, ``Optimizati
 
 from __future__ import annotations
 
+import concurrent.futures
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -190,6 +191,7 @@ def confirm_by_montecarlo(
     target: Target,
     settings: OptimizationSettings,
     progress: Callable[[int, int], None] | None = None,
+    executor: concurrent.futures.Executor | None = None,
 ) -> MonteCarloConfirmation:
     """Monte Carlo S/N at ``tolerances`` (F,), aggregated over poses as ``target`` says."""
     estimate = montecarlo_estimate(
@@ -203,6 +205,7 @@ def confirm_by_montecarlo(
         response=settings.response,
         orientation_metric=settings.orientation_metric,
         progress=progress,
+        executor=executor,
     )
     mean_square = float(_aggregate(estimate.mean_square[0], target.aggregate))
     return MonteCarloConfirmation(
@@ -225,10 +228,17 @@ def taguchi_anova_importance(
     noise: NoisePlan | None,
     aggregate: str,
     settings: OptimizationSettings,
+    executor: concurrent.futures.Executor | None = None,
 ) -> np.ndarray:
     """Main-effect SS (F,) of the ANOVA of the Taguchi S/N of ``inner`` x ``noise`` (aggregated over poses)."""
     estimate = taguchi_estimate(
-        robot, inner, poses, noise=noise, response=settings.response, orientation_metric=settings.orientation_metric
+        robot,
+        inner,
+        poses,
+        noise=noise,
+        response=settings.response,
+        orientation_metric=settings.orientation_metric,
+        executor=executor,
     )
     mean_square = _aggregate(estimate.mean_square, aggregate)
     names = tuple(inner.parameters)
@@ -248,6 +258,7 @@ def optimize_tolerances(
     noise: NoisePlan | None = None,
     progress: Callable[[int, int], None] | None = None,
     yield_target: YieldTarget | None = None,
+    executor: concurrent.futures.Executor | None = None,
 ) -> OptimizationResult:
     """Allocate the cheapest tolerances meeting ``target``; confirm by Monte Carlo; cross-check by Sobol.
 
@@ -269,6 +280,8 @@ def optimize_tolerances(
     yield_target : YieldTarget, optional
         Allocate for a first-order yield instead (``target`` is then unused): see
         :mod:`robotol.optimize.yield_target`; the Monte Carlo confirmation also counts the yield.
+    executor : concurrent.futures.Executor, optional
+        Runs the Monte Carlo, Taguchi and Sobol tasks (:mod:`robotol.evaluate.engine`); same results as serial.
     """
     settings = settings or OptimizationSettings()
     factors = tuple(factors)
@@ -315,7 +328,7 @@ def optimize_tolerances(
     confirmation = None
     if settings.confirmation_samples > 0:
         confirmation = confirm_by_montecarlo(
-            robot, poses, parameters, allocation.tolerances, target, settings, progress=progress
+            robot, poses, parameters, allocation.tolerances, target, settings, progress=progress, executor=executor
         )
         if yield_target is not None:
             yield_confirmation = confirm_yield(
@@ -326,6 +339,7 @@ def optimize_tolerances(
                 yield_target,
                 samples=settings.confirmation_samples,
                 seed=settings.confirmation_seed,
+                executor=executor,
                 **propagation,
             )
     sobol = ranking = None
@@ -341,11 +355,14 @@ def optimize_tolerances(
             k=settings.k,
             samples=settings.sobol_samples,
             seed=settings.sobol_seed,
+            executor=executor,
         )
         if inner is not None:
             if tuple(inner.parameters) != parameters:
                 raise RobotolError(f"inner design factors {list(inner.parameters)} differ from {list(parameters)}")
-            importance = taguchi_anova_importance(robot, poses, inner, noise, target.aggregate, settings)
+            importance = taguchi_anova_importance(
+                robot, poses, inner, noise, target.aggregate, settings, executor=executor
+            )
             ranking = rank_agreement(parameters, sobol.total_mean, importance)
     return OptimizationResult(
         factors=factors,

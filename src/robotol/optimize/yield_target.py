@@ -263,6 +263,7 @@ def confirm_yield(
     distribution: str,
     k: float,
     progress=None,
+    executor=None,
 ) -> YieldConfirmation:
     """Monte Carlo yield at ``tolerances`` (F,), judged as ``target`` reads it."""
     estimate = montecarlo_estimate(
@@ -278,6 +279,7 @@ def confirm_yield(
         limit=target.limit,
         spec_poses=target.spec_poses,
         progress=progress,
+        executor=executor,
     )
     population = estimate.population
     if target.reading == "worst-pose":

@@ -376,7 +376,17 @@ def _deviation_distribution(config) -> tuple[str, float]:
     return "normal", 1.0
 
 
-def optimize_study(study, *, progress=None) -> OptimizationResult:
+def optimize_evaluations(resolved) -> int:
+    """Roughly the kinematics evaluations the ``[optimize]`` run of a resolved study makes (0 without one):
+    the Monte Carlo confirmation and the Sobol samples, at every pose."""
+    section = resolved.study.config.optimize
+    if section is None:
+        return 0
+    sobol = section.sobol.samples * (len(resolved.factors) + 2) if section.sobol.enabled else 0
+    return (section.montecarlo.samples + sobol) * resolved.poses.count
+
+
+def optimize_study(study, *, progress=None, executor=None) -> OptimizationResult:
     """Run the ``[optimize]`` section of a study.
 
     Parameters
@@ -385,6 +395,8 @@ def optimize_study(study, *, progress=None) -> OptimizationResult:
         A study file path, or a study already read by :func:`robotol.study.loader.read_study`.
     progress : callable, optional
         ``progress(done, total)`` of the Monte Carlo confirmation.
+    executor : concurrent.futures.Executor, optional
+        Where the kinematics tasks run (a process pool, a dask client's executor); the results do not depend on it.
 
     Raises
     ------
@@ -440,6 +452,7 @@ def optimize_study(study, *, progress=None) -> OptimizationResult:
         noise=resolved.noise,
         progress=progress,
         yield_target=yield_target,
+        executor=executor,
     )
 
 

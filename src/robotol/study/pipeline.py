@@ -1,11 +1,12 @@
 """The pipeline of a study: resolve, run every estimator on every response, analyse, collect a typed result.
 
-Public names: ``run_study(path_or_config, *, progress=None) -> StudyResult``, ``planned_evaluations(resolved)``,
-``load_study(path_or_config) -> ResolvedStudy``, ``ProgressCallback``.
+Public names: ``run_study(path_or_config, *, progress=None, executor=None) -> StudyResult``,
+``planned_evaluations(resolved)``, ``load_study(path_or_config) -> ResolvedStudy``, ``ProgressCallback``.
 """
 
 from __future__ import annotations
 
+import concurrent.futures
 import os
 from collections.abc import Callable
 from pathlib import Path
@@ -104,6 +105,7 @@ def _estimate(
     progress: _Progress,
     cases: InnerDesign | ToleranceCases | None = None,
     populations: dict[str, PopulationStatistics] | None = None,
+    executor: concurrent.futures.Executor | None = None,
 ) -> SNEstimate:
     """One estimator's S/N of ``response`` at the inner design's cases (or at the given tolerance ``cases``).
 
@@ -117,7 +119,7 @@ def _estimate(
     sn_low = sn_high = None
     if estimator == "taguchi":
         result = taguchi_estimate(
-            robot, cases, poses, noise=resolved.noise, response=response, orientation_metric=metric
+            robot, cases, poses, noise=resolved.noise, response=response, orientation_metric=metric, executor=executor
         )
         columns = ", ".join(str(column) for column in resolved.noise.one_based_columns)
         settings = (
@@ -149,6 +151,7 @@ def _estimate(
             progress=progress.partial(1),
             limit=None if limit is None else limit.limit,
             spec_poses=None if limit is None else limit.spec_poses,
+            executor=executor,
         )
         if limit is not None and populations is not None and result.population is not None:
             populations[response] = result.population
@@ -209,7 +212,8 @@ def _analytic_distribution(config: StudyConfig) -> tuple[str, float]:
 class _DirectSets:
     """Evaluates tolerance sets of one response directly (for the tightening choices), each set once per estimator."""
 
-    def __init__(self, resolved: ResolvedStudy, response: str, aggregate: str) -> None:
+    def __init__(self, resolved: ResolvedStudy, response: str, aggregate: str, executor=None) -> None:
+        self.executor = executor
         self.resolved = resolved
         self.response = response
         self.aggregate = aggregate
@@ -220,11 +224,13 @@ class _DirectSets:
             [np.asarray(factor.tolerances)[levels[:, column]] for column, factor in enumerate(factors)]
         )
         cases = ToleranceCases(tuple(factor.parameter for factor in factors), tolerances)
-        estimate = _estimate(self.resolved, estimator, self.response, _Progress(None, 0), cases)
+        estimate = _estimate(self.resolved, estimator, self.response, _Progress(None, 0), cases, executor=self.executor)
         return aggregate_sn(estimate.sn, estimate.mean_square, self.aggregate), estimate.evaluations
 
 
-def _analyse(resolved: ResolvedStudy, estimate: SNEstimate, estimates: tuple[SNEstimate, ...]) -> StudyAnalysis:
+def _analyse(
+    resolved: ResolvedStudy, estimate: SNEstimate, estimates: tuple[SNEstimate, ...], executor=None
+) -> StudyAnalysis:
     config = resolved.study.config
     plan = resolved.analysis_plan(estimate.response)
     analysis = plan.settings
@@ -256,7 +262,7 @@ def _analyse(resolved: ResolvedStudy, estimate: SNEstimate, estimates: tuple[SNE
         {item.estimator: item.aggregate(analysis.aggregate) for item in same_response},
         chooser=estimate.estimator,
         estimators=resolved.estimators,
-        evaluate=_DirectSets(resolved, estimate.response, analysis.aggregate),
+        evaluate=_DirectSets(resolved, estimate.response, analysis.aggregate, executor),
         montecarlo_cost=None if montecarlo is None else montecarlo.samples * resolved.poses.count,
         predict=lambda settings: predict(levels, sn, names, terms, settings).predicted,
         best_levels=best,
@@ -329,7 +335,10 @@ def _alias_summary(resolved: ResolvedStudy) -> dict:
 
 
 def run_study(
-    path_or_config: str | os.PathLike[str] | StudyConfig | StudyFile, *, progress: ProgressCallback | None = None
+    path_or_config: str | os.PathLike[str] | StudyConfig | StudyFile,
+    *,
+    progress: ProgressCallback | None = None,
+    executor: concurrent.futures.Executor | None = None,
 ) -> StudyResult:
     """Run a whole study: every estimator on every response, then the analysis of each.
 
@@ -339,6 +348,9 @@ def run_study(
         A study file, or a config built in Python (relative robot files resolve against the working directory).
     progress : callable, optional
         Called as ``progress(done, total)``, in kinematics evaluations, as the work proceeds.
+    executor : concurrent.futures.Executor, optional
+        Where the kinematics tasks run: a ``ProcessPoolExecutor``, a dask.distributed ``Client.get_executor()``,
+        any standard executor. The results are bit-identical to the serial run (:mod:`robotol.evaluate.engine`).
 
     Raises
     ------
@@ -351,9 +363,11 @@ def run_study(
     populations: dict[str, PopulationStatistics] = {}
     for response in resolved.responses:
         for estimator in resolved.estimators:
-            estimates.append(_estimate(resolved, estimator, response, tracker, populations=populations))
+            estimates.append(
+                _estimate(resolved, estimator, response, tracker, populations=populations, executor=executor)
+            )
     estimates = tuple(estimates)
-    analyses = tuple(_analyse(resolved, estimate, estimates) for estimate in estimates)
+    analyses = tuple(_analyse(resolved, estimate, estimates, executor) for estimate in estimates)
     factors, poses, design = _summaries(resolved)
     config = resolved.study.config
     montecarlo = config.estimators.montecarlo

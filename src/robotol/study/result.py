@@ -28,6 +28,7 @@ from robotol.analysis import AnovaResult, Improvement, Prediction, ResponseTable
 from robotol.atomic import write_text_atomic
 from robotol.design.assignment import Alias
 from robotol.errors import RobotolError, StudyFileError
+from robotol.evaluate.montecarlo import BLOCK_SAMPLES
 from robotol.evaluate.sn import sn_from_mean_square
 from robotol.study.schema import StudyConfig
 from robotol.study.spec_result import SpecResult
@@ -409,6 +410,8 @@ def result_to_json_data(result: StudyResult) -> dict[str, Any]:
         "format": RESULT_FORMAT,
         "robotol_version": result.robotol_version,
         "seed": result.seed,
+        # The random-number block: with the seed it fixes every Monte Carlo number, whatever the workers.
+        "block_samples": None if result.seed is None else BLOCK_SAMPLES,
         "study_sha256": result.sha256,
         "evaluations": result.evaluation_counts(),
     }

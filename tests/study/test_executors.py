@@ -1,0 +1,213 @@
+"""The execution interface: tasks merged once each, in task order, whatever the executor does; a study's
+results.json is the same on a fake executor, a process pool and a local dask cluster as in one process."""
+
+import concurrent.futures
+import os
+import signal
+import socket
+import threading
+from concurrent.futures.process import BrokenProcessPool
+
+import pytest
+from study_samples import SMALL_STUDY
+
+from robotol.cli import main
+from robotol.errors import RobotolError
+from robotol.evaluate.engine import RETRIES, run_tasks
+from robotol.study import run_study
+from robotol.study.result import result_json_text
+
+# Four sample blocks of Monte Carlo with a spec: several tasks, population counts and the worst pose per robot.
+STUDY = SMALL_STUDY.replace("samples = 400", "samples = 12388") + "\n[spec]\nposition = { max = 0.04 }\n"
+
+
+@pytest.fixture(scope="module")
+def study_file(tmp_path_factory):
+    path = tmp_path_factory.mktemp("engine") / "study.toml"
+    path.write_text(STUDY, encoding="utf-8")
+    return path
+
+
+@pytest.fixture(scope="module")
+def serial_json(study_file):
+    return result_json_text(run_study(study_file))
+
+
+def _square(value: int) -> int:
+    if value < 0:
+        raise RobotolError(f"negative value {value}")
+    return value * value
+
+
+class ReverseExecutor(concurrent.futures.Executor):
+    """Holds the submitted tasks and completes them newest first, once no more arrive (a worst-case order)."""
+
+    def __init__(self) -> None:
+        self.waiting: list[tuple[concurrent.futures.Future, object, tuple]] = []
+        self.completed: list[tuple] = []
+        self.lock = threading.Lock()
+        self.arrived = threading.Event()
+        self.stopped = False
+        self.thread = threading.Thread(target=self._work, daemon=True)
+        self.thread.start()
+
+    def submit(self, function, /, *arguments, **keywords):
+        future = concurrent.futures.Future()
+        with self.lock:
+            self.waiting.append((future, function, arguments))
+        self.arrived.set()
+        return future
+
+    def _work(self) -> None:
+        while not self.stopped:
+            if not self.arrived.wait(0.05):
+                continue
+            while self.arrived.wait(0.02):  # let the caller fill its window first
+                self.arrived.clear()
+            with self.lock:
+                batch, self.waiting = self.waiting[::-1], []
+            for future, function, arguments in batch:
+                if future.set_running_or_notify_cancel():
+                    try:
+                        future.set_result(function(*arguments))
+                    except BaseException as error:
+                        future.set_exception(error)
+                    self.completed.append(arguments)
+
+    def shutdown(self, wait=True, *, cancel_futures=False):
+        self.stopped = True
+        self.thread.join()
+
+
+class BreakOnceExecutor(concurrent.futures.ThreadPoolExecutor):
+    """Every task's first attempt fails as if its worker process had died."""
+
+    def __init__(self) -> None:
+        super().__init__(max_workers=2)
+        self.attempts: dict[tuple, int] = {}
+
+    def submit(self, function, /, *arguments, **keywords):
+        self.attempts[arguments] = self.attempts.get(arguments, 0) + 1
+        if self.attempts[arguments] == 1:
+            future = concurrent.futures.Future()
+            future.set_exception(BrokenProcessPool("a worker died"))
+            return future
+        return super().submit(function, *arguments)
+
+
+def test_reverse_completion_still_merges_in_task_order():
+    executor = ReverseExecutor()
+    merged = []
+    try:
+        run_tasks(_square, [(value,) for value in range(20)], lambda i, r: merged.append((i, r)), executor=executor)
+    finally:
+        executor.shutdown()
+    assert merged == [(value, value * value) for value in range(20)]
+    order = [arguments[0] for arguments in executor.completed]
+    assert order != sorted(order)  # the executor really did complete them out of order
+
+
+def test_a_task_whose_worker_died_is_resubmitted_and_merged_once():
+    executor = BreakOnceExecutor()
+    merged, progress = [], []
+    with executor:
+        run_tasks(
+            _square,
+            [(value,) for value in range(6)],
+            lambda i, r: merged.append((i, r)),
+            executor=executor,
+            weights=[10] * 6,
+            progress=progress.append,
+        )
+    assert merged == [(value, value * value) for value in range(6)]
+    assert set(executor.attempts.values()) == {2} and progress == [10] * 6
+
+
+def test_a_task_that_keeps_losing_its_worker_runs_here():
+    class AlwaysBroken(concurrent.futures.Executor):
+        def submit(self, function, /, *arguments, **keywords):
+            future = concurrent.futures.Future()
+            future.set_exception(BrokenProcessPool("gone"))
+            self.calls = getattr(self, "calls", 0) + 1
+            return future
+
+    executor = AlwaysBroken()
+    merged = []
+    run_tasks(_square, [(3,), (4,)], lambda i, r: merged.append(r), executor=executor, window=1)
+    assert merged == [9, 16] and executor.calls == 2 * (RETRIES + 1)
+
+
+def test_a_failing_task_cancels_the_rest_and_raises():
+    with concurrent.futures.ThreadPoolExecutor(max_workers=1) as executor:
+        merged = []
+        with pytest.raises(RobotolError, match="negative value -1"):
+            run_tasks(_square, [(2,), (-1,), (5,)], lambda i, r: merged.append(r), executor=executor)
+    assert merged == [4]
+
+
+def test_study_on_a_reverse_order_executor_equals_the_serial_run(study_file, serial_json):
+    executor = ReverseExecutor()
+    try:
+        text = result_json_text(run_study(study_file, executor=executor))
+    finally:
+        executor.shutdown()
+    assert text == serial_json
+    assert len(executor.completed) > 1
+
+
+def test_study_on_a_two_process_pool_equals_the_serial_run(study_file, serial_json):
+    with concurrent.futures.ProcessPoolExecutor(max_workers=2) as executor:
+        assert result_json_text(run_study(study_file, executor=executor)) == serial_json
+
+
+@pytest.fixture(scope="module")
+def dask_cluster():
+    distributed = pytest.importorskip("distributed")
+    cluster = distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None
+    )
+    client = distributed.Client(cluster, set_as_default=False)
+    yield cluster, client
+    client.close()
+    cluster.close()
+
+
+def test_study_on_a_local_dask_cluster_equals_the_serial_run(study_file, serial_json, dask_cluster):
+    _, client = dask_cluster
+    executor = client.get_executor(pure=False)
+    assert result_json_text(run_study(study_file, executor=executor)) == serial_json
+
+
+def test_killing_a_dask_worker_mid_run_gives_the_same_results(study_file, serial_json, dask_cluster):
+    _, client = dask_cluster
+    client.wait_for_workers(2, timeout=60)
+    pids = [pid for pid in client.run(os.getpid).values() if pid != os.getpid()]
+    killed = []
+
+    def kill_one(done: int, total: int) -> None:
+        if not killed and 0 < done < total:
+            os.kill(pids[0], signal.SIGKILL)
+            killed.append(done)
+
+    text = result_json_text(run_study(study_file, executor=client.get_executor(pure=False), progress=kill_one))
+    assert killed and text == serial_json
+
+
+def test_an_unreachable_scheduler_is_exit_2_naming_the_address(study_file, tmp_path, monkeypatch, capsys):
+    pytest.importorskip("distributed")
+    monkeypatch.setattr("robotol.cli._engine.CONNECT_TIMEOUT", 1)
+    with socket.socket() as probe:  # a port nothing listens on: bound, then closed
+        probe.bind(("127.0.0.1", 0))
+        port = probe.getsockname()[1]
+    address = f"tcp://127.0.0.1:{port}"
+    out = tmp_path / "out"
+    assert main(["run", str(study_file), "--out", str(out), "--scheduler", address]) == 2
+    error = capsys.readouterr().err.strip()
+    assert error.startswith("robotol: error: cannot reach the dask scheduler at " + address)
+    assert "\n" not in error and not out.exists()
+
+
+def test_run_with_two_workers_writes_the_serial_results(study_file, serial_json, tmp_path):
+    out = tmp_path / "out"
+    assert main(["run", str(study_file), "--out", str(out), "--workers", "2"]) == 0
+    assert (out / "results.json").read_text(encoding="utf-8") == serial_json
