@@ -211,3 +211,64 @@ def test_run_with_two_workers_writes_the_serial_results(study_file, serial_json,
     out = tmp_path / "out"
     assert main(["run", str(study_file), "--out", str(out), "--workers", "2"]) == 0
     assert (out / "results.json").read_text(encoding="utf-8") == serial_json
+
+
+class _Interrupt:
+    """A progress bar whose second update (the first Monte Carlo task) is Ctrl-C."""
+
+    def __init__(self) -> None:
+        self.calls = 0
+
+    def __call__(self, done: int, total: int) -> None:
+        self.calls += 1
+        if self.calls == 2:
+            raise KeyboardInterrupt
+
+    def close(self) -> None:
+        pass
+
+
+def test_ctrl_c_cancels_the_tasks_and_leaves_no_output_directory(study_file, tmp_path, monkeypatch):
+    submitted = []
+    original = concurrent.futures.ProcessPoolExecutor.submit
+
+    def counting_submit(self, *arguments, **keywords):
+        future = original(self, *arguments, **keywords)
+        submitted.append(future)
+        return future
+
+    monkeypatch.setattr(concurrent.futures.ProcessPoolExecutor, "submit", counting_submit)
+    monkeypatch.setattr("robotol.cli.run.progress_for", _Interrupt)
+    out = tmp_path / "out"
+    assert main(["run", str(study_file), "--out", str(out), "--workers", "2"]) == 130
+    assert not out.exists()
+    assert len(submitted) > 1  # the interrupt came while tasks were out on the pool
+
+
+def test_an_interrupt_cancels_the_outstanding_tasks():
+    ran = []
+
+    def record(value):
+        ran.append(value)
+        return value
+
+    def merge(index, result):
+        raise KeyboardInterrupt
+
+    with concurrent.futures.ThreadPoolExecutor(max_workers=1) as executor, pytest.raises(KeyboardInterrupt):
+        run_tasks(record, [(value,) for value in range(40)], merge, executor=executor, window=40)
+    assert len(ran) < 40  # the tasks not yet started were cancelled, not run
+
+
+def test_validate_estimates_the_run_time_for_the_chosen_workers(study_file, capsys):
+    import json
+
+    assert main(["validate", str(study_file), "--workers", "2", "--format", "json"]) == 0
+    two = json.loads(capsys.readouterr().out)
+    assert main(["validate", str(study_file), "--workers", "1", "--format", "json"]) == 0
+    one = json.loads(capsys.readouterr().out)
+    assert (two["workers"], one["workers"]) == (2, 1)
+    assert one["estimated_seconds"] == pytest.approx(one["planned_evaluations"] / one["evaluations_per_second"])
+    assert two["estimated_seconds"] > 0 and two["memory_budget_bytes"] == 64 * 2**20
+    assert main(["validate", str(study_file)]) == 0
+    assert "worker(s)" in capsys.readouterr().out

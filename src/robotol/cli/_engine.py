@@ -34,8 +34,8 @@ def machine_cores() -> int:
         return os.cpu_count() or 1
 
 
-def add_engine_options(parser: argparse.ArgumentParser) -> None:
-    """Add ``--workers`` and ``--scheduler`` to a command that runs a study."""
+def add_engine_options(parser: argparse.ArgumentParser, *, scheduler: bool = True) -> None:
+    """Add ``--workers`` and (unless ``scheduler`` is false) ``--scheduler`` to a command that runs a study."""
     group = parser.add_mutually_exclusive_group()
     group.add_argument(
         "--workers",
@@ -44,6 +44,8 @@ def add_engine_options(parser: argparse.ArgumentParser) -> None:
         help="local worker processes (default: the machine's cores, or 1 for a study under "
         f"{PARALLEL_THRESHOLD:.0e} evaluations); the results do not depend on it",
     )
+    if not scheduler:
+        return
     group.add_argument(
         "--scheduler",
         metavar="ADDRESS",
