@@ -119,6 +119,12 @@ class TaskPlan:
         ]
 
 
+def _balanced(count: int, largest: int) -> int:
+    """The piece size that cuts ``count`` into as few pieces of at most ``largest`` as possible, evenly."""
+    largest = max(1, min(count, int(largest)))
+    return math.ceil(count / math.ceil(count / largest))
+
+
 def plan_tasks(
     cases: int,
     samples: int,
@@ -139,8 +145,8 @@ def plan_tasks(
     """
     allowed = evaluations_within(memory_bytes, n_joints)
     samples_in_block = min(block, samples)
-    pose_chunk = max(1, min(poses, allowed // samples_in_block))
-    case_group = max(1, min(cases, allowed // (samples_in_block * pose_chunk)))
+    pose_chunk = _balanced(poses, allowed // samples_in_block)
+    case_group = _balanced(cases, allowed // (samples_in_block * pose_chunk))
     blocks = math.ceil(samples / block)
     if chunk_samples is not None:
         if isinstance(chunk_samples, bool) or not isinstance(chunk_samples, int | np.integer) or chunk_samples < 1:
