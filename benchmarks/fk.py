@@ -1,4 +1,8 @@
-"""Forward-kinematics throughput: robotol versus the Robotics Toolbox for Python on perturbed Puma 560 arms.
+"""Forward-kinematics throughput: robotol's numpy path against a fused compiled kernel, and the Robotics Toolbox.
+
+The fused kernel (``benchmarks/fused_fk.py``, numba, single-threaded) does the same DH-chain arithmetic in one
+compiled loop: the ratio robotol / fused says how close the batched numpy path comes to compiled code per core
+(target at least 0.7). The poses of both are compared (max |dT|, round-off only).
 
 Every sample is a different robot: its 24 DH parameters are the Puma 560's plus a per-sample normal deviation
 (0.1 mm on lengths, 0.05 deg on angles), at a per-sample random joint configuration. robotol evaluates the whole
@@ -10,7 +14,8 @@ batch in one call. The toolbox has no batched form over parameters, so a user mu
 both are timed (``construct`` is so slow that it runs on the first ``--construct-samples`` samples only, and its
 throughput is quoted per sample). The results are cross-checked: the toolbox's poses must equal robotol's.
 
-Run by hand with a Python that has roboticstoolbox-python and robotol installed, for example::
+The toolbox comparison runs when roboticstoolbox-python is installed (otherwise it is skipped, said so), for
+example::
 
     python3 -m venv /work/venv-bench
     /work/venv-bench/bin/pip install roboticstoolbox-python -e .
@@ -79,6 +84,41 @@ def toolbox_construct(rtb, robot, joints, deviations) -> tuple[float, np.ndarray
     return time.perf_counter() - start, poses
 
 
+def time_fused(robot, joints, deviations, repeats: int) -> tuple[float, np.ndarray]:
+    """Best wall time of the fused numba kernel (compiled before timing) and its poses (m, 4, 4)."""
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    from fused_fk import fused_forward_kinematics
+
+    fused_forward_kinematics(robot, joints[:2], deviations[:2])  # compile
+    best = np.inf
+    for _ in range(repeats):
+        start = time.perf_counter()
+        rotation, position = fused_forward_kinematics(robot, joints, deviations)
+        best = min(best, time.perf_counter() - start)
+    poses = np.zeros((len(joints), 4, 4))
+    poses[:, :3, :3], poses[:, :3, 3], poses[:, 3, 3] = rotation, position, 1.0
+    return best, poses
+
+
+def compare_fused(robot, sizes, seed: int) -> None:
+    import numba
+
+    print(f"robotol numpy path vs a fused numba {numba.__version__} kernel of the same arithmetic (one core)")
+    print(f"{'samples':>9} {'robotol /s':>12} {'fused /s':>12} {'robotol / fused':>16} {'max |dT|':>9}")
+    for size in sizes:
+        joints, deviations = make_samples(robot, size, seed)
+        repeats = 5 if size <= 100_000 else 3
+        ours_seconds, ours = time_robotol(robot, joints, deviations, repeats)
+        fused_seconds, fused = time_fused(robot, joints, deviations, repeats)
+        print(
+            f"{size:>9} {size / ours_seconds:>12.4g} {size / fused_seconds:>12.4g} "
+            f"{fused_seconds / ours_seconds:>16.2f} {float(np.abs(ours - fused).max()):>9.1e}"
+        )
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sizes", type=int, nargs="+", default=[10_000, 1_000_000])
@@ -88,9 +128,13 @@ def main() -> None:
     arguments = parser.parse_args()
 
     warnings.filterwarnings("ignore")
-    import roboticstoolbox as rtb
-
     robot = load_robot("puma560")
+    compare_fused(robot, arguments.sizes, arguments.seed)
+    try:
+        import roboticstoolbox as rtb
+    except ImportError:
+        print("roboticstoolbox-python is not installed: the toolbox comparison is skipped")
+        return
     toolbox_robot = rtb.models.DH.Puma560()
     print(f"robotol puma560 vs roboticstoolbox-python {rtb.__version__} DHRobot.fkine; numpy {np.__version__}")
     print("per-sample perturbed DH parameters and joints; throughput in samples per second")
