@@ -24,18 +24,20 @@ def _cos_sin(angle: float) -> tuple[float, float]:
 
 
 @numba.njit(cache=False, fastmath=False, boundscheck=False)
-def _kernel(parameters, base, tool, standard, rotation, position):  # pragma: no cover - compiled
-    m, n = parameters.shape[0], parameters.shape[1]
+def _kernel(dh, prismatic, joints, deviations, base, tool, standard, rotation, position):  # pragma: no cover
+    m, n = joints.shape[0], joints.shape[1]
     for i in range(m):
         c0x, c0y, c0z = base[0, 0], base[1, 0], base[2, 0]
         c1x, c1y, c1z = base[0, 1], base[1, 1], base[2, 1]
         c2x, c2y, c2z = base[0, 2], base[1, 2], base[2, 2]
         px, py, pz = base[0, 3], base[1, 3], base[2, 3]
         for link in range(n):
-            ct, st = _cos_sin(parameters[i, link, 0])
-            d = parameters[i, link, 1]
-            a = parameters[i, link, 2]
-            ca, sa = _cos_sin(parameters[i, link, 3])
+            # The effective parameters as robotol forms them: (dh + joint) + deviation.
+            theta = dh[link, 0] + (0.0 if prismatic[link] else joints[i, link]) + deviations[i, link, 0]
+            d = dh[link, 1] + (joints[i, link] if prismatic[link] else 0.0) + deviations[i, link, 1]
+            a = dh[link, 2] + deviations[i, link, 2]
+            ct, st = _cos_sin(theta)
+            ca, sa = _cos_sin(dh[link, 3] + deviations[i, link, 3])
             if standard:
                 xx, xy, xz = c0x * ct + c1x * st, c0y * ct + c1y * st, c0z * ct + c1z * st
                 yx, yy, yz = c1x * ct - c0x * st, c1y * ct - c0y * st, c1z * ct - c0z * st
@@ -65,12 +67,10 @@ def _kernel(parameters, base, tool, standard, rotation, position):  # pragma: no
 
 def fused_forward_kinematics(robot, joints: np.ndarray, deviations: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Poses of ``joints`` (m, n) with per-evaluation DH ``deviations`` (m, n, 4): rotation and position."""
-    joints = np.asarray(joints, dtype=float)
-    parameters = np.array(robot.dh + np.asarray(deviations, dtype=float), dtype=float)
-    revolute = ~robot.prismatic
-    parameters[..., revolute, 0] += joints[..., revolute]
-    parameters[..., robot.prismatic, 1] += joints[..., robot.prismatic]
-    m = parameters.shape[0]
+    joints = np.ascontiguousarray(joints, dtype=float)
+    deviations = np.ascontiguousarray(deviations, dtype=float)
+    m = joints.shape[0]
     rotation, position = np.empty((m, 3, 3)), np.empty((m, 3))
-    _kernel(parameters, robot.base, robot.tool, robot.convention == "standard", rotation, position)
+    standard = robot.convention == "standard"
+    _kernel(robot.dh, robot.prismatic, joints, deviations, robot.base, robot.tool, standard, rotation, position)
     return rotation, position

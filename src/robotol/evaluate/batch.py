@@ -12,6 +12,7 @@ from robotol.evaluate.budget import KINEMATICS_CHUNK
 from robotol.evaluate.poses import NominalPoses
 from robotol.evaluate.responses import response_errors
 from robotol.kinematics import forward_kinematics
+from robotol.kinematics.forward import frame_columns
 
 
 def pose_range(poses: NominalPoses, start: int, stop: int) -> NominalPoses:
@@ -41,13 +42,24 @@ def evaluate_deviations(
     errors = np.empty((flat.shape[0], poses.count))
     pose_step = max(1, min(poses.count, KINEMATICS_CHUNK))
     rows = max(1, KINEMATICS_CHUNK // pose_step)
+    position_only = response == "position"
     for first_pose in range(0, poses.count, pose_step):
         part = pose_range(poses, first_pose, min(first_pose + pose_step, poses.count))
+        nominal = np.ascontiguousarray(part.position.T)[:, np.newaxis, :]  # (3, 1, P)
         for start in range(0, flat.shape[0], rows):
             stop = min(start + rows, flat.shape[0])
             batch = flat[start:stop, np.newaxis]
-            pose_batch = forward_kinematics(robot, part.joints, batch, chunk_size=rows * pose_step)
-            errors[start:stop, first_pose : first_pose + part.count] = response_errors(
-                part, pose_batch, response, orientation_metric
-            )
+            target = errors[start:stop, first_pose : first_pose + part.count]
+            if position_only:
+                # Only the tool position is needed: no rotation matrices, and the distance on contiguous rows
+                # (the same sums, in the same order, as robotol.kinematics.position_error).
+                difference = frame_columns(robot, part.joints, batch)[3]
+                difference -= nominal
+                difference *= difference
+                np.add(difference[0], difference[1], out=target)
+                target += difference[2]
+                np.sqrt(target, out=target)
+            else:
+                pose_batch = forward_kinematics(robot, part.joints, batch, chunk_size=rows * pose_step)
+                target[...] = response_errors(part, pose_batch, response, orientation_metric)
     return errors.reshape(*lead, poses.count)

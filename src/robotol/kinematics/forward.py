@@ -176,15 +176,10 @@ def forward_kinematics(
         deviations = np.broadcast_to(deviations, (*batch, n, 4))
     rotation = np.empty((*batch, 3, 3))
     position = np.empty((*batch, 3))
-    if len(batch) == 0:
-        slices = [()]
-    else:
-        per_row = int(np.prod(batch[1:], dtype=np.int64))
-        rows = max(1, int(chunk_size) // max(per_row, 1))
-        slices = [slice(start, min(start + rows, batch[0])) for start in range(0, batch[0], rows)]
-    for part in slices:
-        parameters = link_parameters(robot, joints[part], None if deviations is None else deviations[part])
-        columns = _chain_end(robot, parameters.reshape(-1, n, 4))
+    for part in _batch_slices(batch, chunk_size):
+        columns = _chain_end(
+            robot, *_parameter_rows(robot, joints[part], None if deviations is None else deviations[part])
+        )
         # rotation[part] is a contiguous block, so these reshapes are views into the result.
         block_rotation = rotation[part].reshape(-1, 3, 3)
         for j in range(3):
@@ -193,28 +188,87 @@ def forward_kinematics(
     return Pose(rotation=rotation, position=position)
 
 
+def _batch_slices(batch: tuple[int, ...], chunk_size: int) -> list:
+    """Slices along the first batch axis holding about ``chunk_size`` evaluations each."""
+    if len(batch) == 0:
+        return [()]
+    per_row = int(np.prod(batch[1:], dtype=np.int64))
+    rows = max(1, int(chunk_size) // max(per_row, 1))
+    return [slice(start, min(start + rows, batch[0])) for start in range(0, batch[0], rows)]
+
+
+def frame_columns(robot: Robot, joints: np.ndarray, deviations: np.ndarray | None = None) -> tuple[np.ndarray, ...]:
+    """The tool frame as its columns ``(c0, c1, c2, p)``, each (3, *batch): :func:`forward_kinematics` without
+    the (…, 3, 3) and (…, 3) layout, for callers that need only some of it (a position error needs ``p``).
+
+    ``joints`` (..., n) and ``deviations`` (..., n, 4) as in :func:`forward_kinematics`, already valid; the
+    whole batch is evaluated at once (the caller bounds its size).
+    """
+    batch = joints.shape[:-1] if deviations is None else np.broadcast_shapes(joints.shape[:-1], deviations.shape[:-2])
+    columns = _chain_end(robot, *_parameter_rows(robot, joints, deviations))
+    return tuple(column.reshape(3, *batch) for column in columns)
+
+
+def _leading_rows(values: np.ndarray, batch_ndim: int) -> np.ndarray:
+    """``values`` (..., n) as a view (n, ...) that broadcasts against (n, *batch) (missing batch axes lead)."""
+    moved = np.moveaxis(values, -1, 0)
+    return moved.reshape(moved.shape[:1] + (1,) * (batch_ndim - (values.ndim - 1)) + moved.shape[1:])
+
+
+def _parameter_rows(robot: Robot, joints: np.ndarray, deviations: np.ndarray | None) -> tuple[np.ndarray, ...]:
+    """Effective ``theta, d, a, alpha``, each (n, m) contiguous (m: the flattened broadcast batch).
+
+    The same sums as :func:`link_parameters`, ``(dh + joint) + deviation``, written straight into the layout the
+    chain loop reads, without the (m, n, 4) intermediate arrays.
+    """
+    n = robot.n_joints
+    batch = joints.shape[:-1] if deviations is None else np.broadcast_shapes(joints.shape[:-1], deviations.shape[:-2])
+    expand = (n,) + (1,) * len(batch)
+    joint_rows = _leading_rows(joints, len(batch))
+    prismatic = robot.prismatic
+    block = np.empty((4, n, *batch))  # one allocation for the four rows
+    for kind in range(4):
+        out = block[kind]
+        if kind == 0 and not prismatic.any():
+            np.add(robot.dh[:, kind].reshape(expand), joint_rows, out=out)
+        else:
+            out[...] = robot.dh[:, kind].reshape(expand)
+            if kind in (0, 1):
+                for link in np.flatnonzero(prismatic if kind == 1 else ~prismatic):
+                    out[link] += joint_rows[link]
+        if deviations is not None:
+            out += _leading_rows(deviations[..., kind], len(batch))
+    return tuple(block[kind].reshape(n, -1) for kind in range(4))
+
+
 def cos_sin(angle: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Cosine and sine through the half-angle tangent, both within 3e-16 of ``np.cos`` / ``np.sin``.
 
     numpy's float64 ``tan`` is vectorised where ``sin`` and ``cos`` are not (on the development machine 1.5 ns
     against 7 ns per value), so one ``tan`` and a few products give both about three times faster. ``tan`` of a
-    float never reaches infinity or overflows when squared, so the formulas hold for every finite angle.
+    float never reaches infinity or overflows when squared, so the formulas hold for every finite angle. Written
+    in place on three arrays: a kinematics chunk's temporaries are large enough that allocating each costs as
+    much as the arithmetic.
     """
-    tangent = np.tan(0.5 * angle)
-    squared = tangent * tangent
-    inverse = 1.0 / (1.0 + squared)
-    return (1.0 - squared) * inverse, 2.0 * tangent * inverse
+    tangent = np.multiply(angle, 0.5)
+    np.tan(tangent, out=tangent)
+    squared = np.multiply(tangent, tangent)
+    inverse = np.add(squared, 1.0)
+    np.divide(1.0, inverse, out=inverse)
+    cosine = np.subtract(1.0, squared, out=squared)
+    cosine *= inverse
+    tangent *= 2.0
+    tangent *= inverse
+    return cosine, tangent
 
 
-def _chain_end(robot: Robot, parameters: np.ndarray) -> tuple[np.ndarray, ...]:
-    """The tool frame ``(c0, c1, c2, p)``, each (3, m), for flat parameters (m, n, 4).
+def _chain_end(robot: Robot, theta, d, a, alpha) -> tuple[np.ndarray, ...]:
+    """The tool frame ``(c0, c1, c2, p)``, each (3, m), for parameter rows ``theta, d, a, alpha`` (n, m).
 
     Same arithmetic as :func:`_link_step`, written in place on preallocated arrays (about 20 % faster), because
     this is the hot loop of every Monte Carlo and Taguchi evaluation.
     """
-    m, n = parameters.shape[:2]
-    # (n, m) contiguous rows per parameter kind
-    theta, d, a, alpha = (np.ascontiguousarray(parameters[:, :, kind].T) for kind in range(4))
+    n, m = theta.shape
     cos_theta, sin_theta = cos_sin(theta)
     cos_alpha, sin_alpha = cos_sin(alpha)
     base = robot.base
