@@ -8,6 +8,7 @@ import socket
 import threading
 from concurrent.futures.process import BrokenProcessPool
 
+import numpy as np
 import pytest
 from study_samples import SMALL_STUDY
 
@@ -272,3 +273,28 @@ def test_validate_estimates_the_run_time_for_the_chosen_workers(study_file, caps
     assert two["estimated_seconds"] > 0 and two["memory_budget_bytes"] == 64 * 2**20
     assert main(["validate", str(study_file)]) == 0
     assert "worker(s)" in capsys.readouterr().out
+
+
+def test_the_exhaustive_allocation_grid_in_tasks_equals_one_pass(monkeypatch):
+    from robotol.optimize import allocation as allocation_module
+    from robotol.optimize.allocation import allocate
+    from robotol.optimize.costs import FactorCost, ReciprocalCost
+    from robotol.optimize.model import MeanSquareModel, Target
+
+    rng = np.random.default_rng(3)
+    names = ("a1", "a2", "theta1", "theta2", "d3")
+    model = MeanSquareModel(names, rng.uniform(0.1, 10.0, size=(6, len(names))), "position", "mm")
+    grades = np.linspace(0.01, 0.2, 9)
+    costs = [FactorCost(name, ReciprocalCost(0.5, float(rng.uniform(1, 3))), grades, (0.01, 0.2)) for name in names]
+    target = Target("max_rms_error", 0.5, "worst")
+    whole = allocate(model, costs, target, method="exhaustive")
+    monkeypatch.setattr(allocation_module, "_CHUNK", 1000)  # 60 chunks of the 59,049-point grid
+    executor = ReverseExecutor()
+    try:
+        chunked = allocate(model, costs, target, method="exhaustive", executor=executor)
+    finally:
+        executor.shutdown()
+    assert len(executor.completed) == 60 and whole.feasible
+    np.testing.assert_array_equal(chunked.tolerances, whole.tolerances)
+    assert chunked.cost == whole.cost
+    np.testing.assert_array_equal(chunked.pareto.cost, whole.pareto.cost)

@@ -21,6 +21,7 @@ Public names: ``allocate``, ``Allocation``, ``ParetoFront``, ``METHODS``, ``DEFA
 
 from __future__ import annotations
 
+import concurrent.futures
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -31,6 +32,7 @@ from scipy.optimize import minimize
 
 from robotol.errors import DesignError, RobotolError, UnknownNameError
 from robotol.evaluate.budget import DEFAULT_MEMORY_BYTES, rows_within
+from robotol.evaluate.engine import run_tasks
 from robotol.evaluate.sn import sn_from_mean_square
 from robotol.optimize.costs import FactorCost
 from robotol.optimize.model import MeanSquareModel, Target
@@ -207,32 +209,49 @@ def _choose_method(method: str, costs: Sequence[FactorCost], max_combinations: i
     return "exhaustive"
 
 
-def _exhaustive(model: MeanSquareModel, costs: Sequence[FactorCost], target: Target):
+def _grid_chunk(model: MeanSquareModel, costs: Sequence[FactorCost], target: Target, start: int, stop: int):
+    """One chunk of the exhaustive grid: its Pareto front, and its cheapest feasible set as (cost, sn, index)."""
+    shape = tuple(int(cost.grades.size) for cost in costs)
+    ceiling = target.max_mean_square * (1.0 + 1e-12)
+    index = np.arange(start, stop)
+    digits = np.unravel_index(index, shape)
+    tolerances = np.column_stack([costs[f].grades[digits[f]] for f in range(len(costs))])
+    cost = np.sum([factor.grade_costs[digits[f]] for f, factor in enumerate(costs)], axis=0)
+    aggregate = model.aggregate_mean_square(tolerances, target.aggregate)
+    sn_db = sn_from_mean_square(aggregate)
+    front = _pareto(cost, sn_db, tolerances)
+    entry = None
+    feasible = aggregate <= ceiling
+    if np.any(feasible):
+        candidates = np.flatnonzero(feasible)
+        order = np.lexsort((-sn_db[candidates], cost[candidates]))
+        chosen = candidates[order[0]]
+        entry = (float(cost[chosen]), float(sn_db[chosen]), int(index[chosen]))
+    return (front.cost, front.sn_db, front.tolerances), entry
+
+
+def _exhaustive(
+    model: MeanSquareModel,
+    costs: Sequence[FactorCost],
+    target: Target,
+    executor: concurrent.futures.Executor | None = None,
+):
     shape = tuple(int(cost.grades.size) for cost in costs)
     size = math.prod(shape)
-    grade_costs = [cost.grade_costs for cost in costs]
-    ceiling = target.max_mean_square * (1.0 + 1e-12)
-    best = None  # (cost, sn, index)
-    fronts = []
     # A chunk's per-pose mean squares grow with the poses: the memory budget caps the combinations per chunk.
     chunk = min(_CHUNK, rows_within(DEFAULT_MEMORY_BYTES, 8 * (2 * model.poses + 4 * len(costs) + 8)))
-    for start in range(0, size, chunk):
-        index = np.arange(start, min(start + chunk, size))
-        digits = np.unravel_index(index, shape)
-        tolerances = np.column_stack([costs[f].grades[digits[f]] for f in range(len(costs))])
-        cost = np.sum([grade_costs[f][digits[f]] for f in range(len(costs))], axis=0)
-        aggregate = model.aggregate_mean_square(tolerances, target.aggregate)
-        sn_db = sn_from_mean_square(aggregate)
-        front = _pareto(cost, sn_db, tolerances)
-        fronts.append((front.cost, front.sn_db, front.tolerances))
-        feasible = aggregate <= ceiling
-        if np.any(feasible):
-            candidates = np.flatnonzero(feasible)
-            order = np.lexsort((-sn_db[candidates], cost[candidates]))
-            chosen = candidates[order[0]]
-            entry = (float(cost[chosen]), float(sn_db[chosen]), int(index[chosen]))
-            if best is None or (entry[0], -entry[1]) < (best[0], -best[1]):
-                best = entry
+    tasks = [(model, costs, target, start, min(start + chunk, size)) for start in range(0, size, chunk)]
+    fronts = []
+    best = None  # (cost, sn, index); chunks merged in grid order, so ties go to the first, as in one pass
+
+    def merge(index: int, result) -> None:
+        nonlocal best
+        front, entry = result
+        fronts.append(front)
+        if entry is not None and (best is None or (entry[0], -entry[1]) < (best[0], -best[1])):
+            best = entry
+
+    run_tasks(_grid_chunk, tasks, merge, executor=executor)
     front = _pareto(
         np.concatenate([item[0] for item in fronts]),
         np.concatenate([item[1] for item in fronts]),
@@ -410,6 +429,7 @@ def allocate(
     starts: int = 8,
     pareto_points: int = 25,
     seed: int = 0,
+    executor: concurrent.futures.Executor | None = None,
 ) -> Allocation:
     """Find the cheapest tolerances meeting ``target`` under the first-order model.
 
@@ -430,6 +450,8 @@ def allocate(
         Targets swept for the continuous Pareto front (>= 2).
     seed : int
         Seed of the random starting points.
+    executor : concurrent.futures.Executor, optional
+        Runs the exhaustive grid's chunks as tasks (:mod:`robotol.evaluate.engine`); the same result.
 
     Returns
     -------
@@ -441,7 +463,7 @@ def allocate(
         raise RobotolError(f"starts = {starts} must be >= 1 and pareto_points = {pareto_points} >= 2")
     chosen_method = _choose_method(method, costs, max_combinations)
     if chosen_method == "exhaustive":
-        tolerances, feasible, front, evaluated = _exhaustive(model, costs, target)
+        tolerances, feasible, front, evaluated = _exhaustive(model, costs, target, executor)
     else:
         tolerances, feasible, front, evaluated = _continuous(
             model, costs, target, starts=starts, pareto_points=pareto_points, seed=seed

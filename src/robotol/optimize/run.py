@@ -306,7 +306,7 @@ def optimize_tolerances(
     }
     yield_allocation = yield_confirmation = None
     if yield_target is None:
-        allocation = allocate(model, costs, target, **search)
+        allocation = allocate(model, costs, target, **search, executor=executor)
     else:
         propagation = {
             "response": settings.response,
