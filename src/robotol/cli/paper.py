@@ -12,6 +12,7 @@ import argparse
 import sys
 
 from robotol.atomic import atomic_directory, check_output_directory
+from robotol.cli._engine import add_engine_options, study_executor
 from robotol.cli._output import add_format_option, print_json
 from robotol.paper.reproduce import DEFAULT_SEED, STUDY_FILES, reproduce_paper, study_path
 from robotol.report.paper_json import paper_results
@@ -41,6 +42,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         help="replace a non-empty DIR that robotol wrote (never the current directory or a parent of it; see "
         "docs/output-safety.md)",
     )
+    add_engine_options(parser)
     add_format_option(parser)
     parser.set_defaults(handler=run)
 
@@ -51,7 +53,9 @@ def run(arguments: argparse.Namespace) -> int:
     # inputs it must not hold.
     inputs = [("the paper's study file", study_path(study)) for study in STUDY_FILES]
     check_output_directory(arguments.out, force=arguments.force, inputs=inputs)
-    comparison = reproduce_paper(seed=arguments.seed)
+    # The paper's studies are small (under 10^6 evaluations): without --workers they run in this process.
+    with study_executor(arguments, 0) as executor:
+        comparison = reproduce_paper(seed=arguments.seed, executor=executor)
     # Only the writing happens with the staging directory in place (and the signal handlers installed).
     with atomic_directory(arguments.out, force=arguments.force, inputs=inputs) as staging:
         written = write_paper_files(comparison, staging)

@@ -76,14 +76,14 @@ def _with_montecarlo(config: StudyConfig, **changes) -> StudyConfig:
     return StudyConfig.from_mapping(mapping)
 
 
-def _run(study: str, seed: int | None) -> StudyResult:
+def _run(study: str, seed: int | None, executor=None) -> StudyResult:
     path = study_path(study)
     if seed is None:
-        return run_study(path)
+        return run_study(path, executor=executor)
     config = load_study(path).study.config
     full = config.to_mapping()
     full["estimators"]["montecarlo"]["seed"] = seed
-    return run_study(StudyConfig.from_mapping(full))
+    return run_study(StudyConfig.from_mapping(full), executor=executor)
 
 
 def _check_cases(result: StudyResult, printed: PrintedCaseTable) -> None:
@@ -181,12 +181,12 @@ def _choices(result: StudyResult, printed_choices: list[PrintedImprovement]) -> 
     return tuple(comparisons)
 
 
-def _montecarlo_variant(config: StudyConfig, **changes) -> np.ndarray:
-    result = run_study(_with_montecarlo(config, **changes))
+def _montecarlo_variant(config: StudyConfig, executor=None, **changes) -> np.ndarray:
+    result = run_study(_with_montecarlo(config, **changes), executor=executor)
     return result.estimate("position", "montecarlo").sn[:, 0]
 
 
-def _three_sigma_yield(config: StudyConfig) -> anomalies.ThreeSigmaYield:
+def _three_sigma_yield(config: StudyConfig, executor=None) -> anomalies.ThreeSigmaYield:
     """The paper's Monte Carlo robots (sigma = tolerance) at the tightest case against the tolerance-derived error.
 
     The tolerance-derived error is sqrt(trace(J Sigma J^T)) with sigma = tolerance, i.e. sqrt(sum (t_i |J_i|)^2):
@@ -199,7 +199,13 @@ def _three_sigma_yield(config: StudyConfig) -> anomalies.ThreeSigmaYield:
     covariance = error_covariances(resolved.robot, cases, resolved.poses, distribution="normal", k=1.0)[0, 0]
     error = math.sqrt(float(np.trace(covariance)))
     sampled = montecarlo_estimate(
-        resolved.robot, cases, resolved.poses, samples=section.samples, seed=section.seed, limit=error
+        resolved.robot,
+        cases,
+        resolved.poses,
+        samples=section.samples,
+        seed=section.seed,
+        limit=error,
+        executor=executor,
     ).population
     return anomalies.ThreeSigmaYield(
         case=tightest + 1,
@@ -214,7 +220,7 @@ def _three_sigma_yield(config: StudyConfig) -> anomalies.ThreeSigmaYield:
     )
 
 
-def reproduce_paper(seed: int | None = DEFAULT_SEED) -> PaperComparison:
+def reproduce_paper(seed: int | None = DEFAULT_SEED, *, executor=None) -> PaperComparison:
     """Run both paper studies and compare every table, percentage, count and anomaly with the paper.
 
     Parameters
@@ -222,6 +228,8 @@ def reproduce_paper(seed: int | None = DEFAULT_SEED) -> PaperComparison:
     seed : int or None
         The Monte Carlo seed of both studies (``None``: the seed written in each study file; default
         ``DEFAULT_SEED``).
+    executor : concurrent.futures.Executor, optional
+        Where the kinematics tasks run (:mod:`robotol.evaluate.engine`); the numbers do not depend on it.
 
     Returns
     -------
@@ -234,8 +242,8 @@ def reproduce_paper(seed: int | None = DEFAULT_SEED) -> PaperComparison:
     """
     if seed is not None and (isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**63):
         raise StudyFileError(f"Monte Carlo seed {seed!r}: expected an integer from 0 to 2^63 - 1")
-    two_link = _run("two_link", seed)
-    rhino = _run("rhino", seed)
+    two_link = _run("two_link", seed, executor)
+    rhino = _run("rhino", seed, executor)
     resolved = load_study(study_path("rhino") if seed is None else rhino.config)
     as_published = table4_as_published(resolved.robot, resolved.inner, resolved.poses, noise=resolved.noise)[:, 0]
     case_tables = {
@@ -260,8 +268,8 @@ def reproduce_paper(seed: int | None = DEFAULT_SEED) -> PaperComparison:
         printed=EVALUATIONS,
     )
     config = two_link.config
-    sigma_third = _montecarlo_variant(config, distribution="normal", k=3.0)
-    uniform = _montecarlo_variant(config, distribution="uniform", k=1.0)
+    sigma_third = _montecarlo_variant(config, executor, distribution="normal", k=3.0)
+    uniform = _montecarlo_variant(config, executor, distribution="uniform", k=1.0)
     by_case = {(item.printed.table, item.printed.case): item for item in improvements}
     found = (
         anomalies.table1_case13(case_tables["1"], by_case[("1", 13)]),
@@ -270,7 +278,7 @@ def reproduce_paper(seed: int | None = DEFAULT_SEED) -> PaperComparison:
         anomalies.table4_running_sum(case_tables["4"], by_case[("4", 18)]),
         anomalies.table5_f_value(anova_tables["5"]),
         anomalies.table6_unreproducible(case_tables["4"], anova_tables["6"]),
-        anomalies.three_sigma_wording(case_tables["1"], sigma_third, uniform, _three_sigma_yield(config)),
+        anomalies.three_sigma_wording(case_tables["1"], sigma_third, uniform, _three_sigma_yield(config, executor)),
     )
     used_seed = seed if seed is not None else int(two_link.seed if two_link.seed is not None else 0)
     return PaperComparison(
