@@ -17,10 +17,11 @@ from collections.abc import Iterator
 from robotol.cli._arguments import positive_integer
 from robotol.errors import RobotolError
 
-PARALLEL_THRESHOLD = 5_000_000
-"""Planned kinematics evaluations below which ``--workers`` by default runs in this process: starting a pool and
-shipping its tasks costs about a second on the development machine (benchmarks/scale.py), about what one core
-needs for this many evaluations, so a smaller study would not finish sooner."""
+PARALLEL_THRESHOLD = 1_000_000
+"""Planned kinematics evaluations below which ``--workers`` by default runs in this process. Measured on the
+2-core development machine (Monte Carlo, Puma 560, best of three, pool started for each run): at 3.9e5
+evaluations a 2-process pool was even with one process (0.118 s against 0.115 s), at 9.6e5 it was 1.4x faster;
+so a pool pays from about 10^6 evaluations."""
 
 CONNECT_TIMEOUT = 10
 """Seconds to wait for a dask scheduler before the command fails with a one-line error."""

@@ -18,9 +18,9 @@ PARALLEL_EFFICIENCY = 0.9
 """Speed-up per worker of a large study (benchmarks/scale.py measured 1.8x on two cores of the development
 machine); the rest goes to shipping tasks and merging their results."""
 
-POOL_START_SECONDS = 1.0
-"""Starting a pool of worker processes or a cluster connection, and the first tasks' shipping, measured about
-one second on the development machine."""
+POOL_START_SECONDS = 0.05
+"""Starting a local pool of worker processes and shipping its first tasks: about 20-50 ms on the development
+machine (a dask cluster's connection and its workers' first imports take longer, about a second)."""
 
 _CALIBRATION_EVALUATIONS = 32_768
 
