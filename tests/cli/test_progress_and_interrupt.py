@@ -87,7 +87,7 @@ def test_progress_lines_go_to_stderr_not_into_json(small_study, tmp_path, capsys
 
 
 def test_ctrl_c_during_the_run_leaves_no_output(small_study, tmp_path, capsys, monkeypatch):
-    def interrupted(study, *, progress=None):
+    def interrupted(study, *, progress=None, executor=None):
         progress(1, 10)
         raise KeyboardInterrupt
 

@@ -1,4 +1,5 @@
-"""``robotol run STUDY.toml --out DIR [--format json] [--force]``: run a study and write its report."""
+"""``robotol run STUDY.toml --out DIR [--format json] [--force] [--workers N | --scheduler ADDRESS]``: run a study
+and write its report."""
 
 from __future__ import annotations
 
@@ -8,6 +9,7 @@ from typing import TYPE_CHECKING
 
 from robotol.atomic import InputFile, check_output_directory
 from robotol.cli._arguments import seed
+from robotol.cli._engine import add_engine_options, study_executor
 from robotol.cli._output import add_format_option, print_json
 from robotol.study.reading import read_study_bytes
 
@@ -44,6 +46,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         metavar="N",
         help="Monte Carlo seed, replacing [estimators.montecarlo] seed of the study file (recorded in results.json)",
     )
+    add_engine_options(parser)
     add_format_option(parser)
     parser.set_defaults(handler=run_command)
 
@@ -67,7 +70,7 @@ def run_command(arguments: argparse.Namespace) -> int:
     read_study_bytes(arguments.study)
     from robotol.report import findings, progress_for, write_study_report
     from robotol.report.iso9283_report import iso9283_files, iso9283_json_data, iso9283_sentence
-    from robotol.study import read_study, result_to_json_data, run_study
+    from robotol.study import load_study, planned_evaluations, read_study, result_to_json_data, run_study
     from robotol.study.iso9283 import run_iso9283
 
     # The study is read first: its inputs are what --out must not hold. An output directory that cannot or must
@@ -79,7 +82,8 @@ def run_command(arguments: argparse.Namespace) -> int:
     check_output_directory(out, force=arguments.force, inputs=inputs)
     progress = progress_for()
     try:
-        result = run_study(study, progress=progress)
+        with study_executor(arguments, planned_evaluations(load_study(study))) as executor:
+            result = run_study(study, progress=progress, executor=executor)
     finally:
         # Also on Ctrl-C: the bar's line is ended before the interruption is reported.
         progress.close()

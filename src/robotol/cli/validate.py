@@ -1,4 +1,5 @@
-"""``robotol validate STUDY.toml [--format json]``: check a study file without running it."""
+"""``robotol validate STUDY.toml [--workers N] [--format json]``: check a study file without running it, and
+estimate its run time on N workers."""
 
 from __future__ import annotations
 
@@ -6,6 +7,7 @@ import argparse
 import math
 from typing import TYPE_CHECKING
 
+from robotol.cli._engine import add_engine_options, chosen_workers
 from robotol.cli._output import add_format_option, print_json
 from robotol.study.reading import read_study_bytes
 
@@ -20,10 +22,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         help="check a study file (schema, robot, poses, designs) without running it",
         description="Validate a study file: the schema, the robot, inverse kinematics of Cartesian targets, the "
         "inner and outer designs and the analysis terms. Prints one OK line (with the planned evaluations, the "
-        "memory budget and, above 10^8 evaluations, the run time estimated by a short calibration; then a line "
-        "per pose set), or one error line (exit 2).",
+        "memory budget and, above 10^8 evaluations or with --workers, the run time on the workers estimated by a "
+        "short calibration; then a line per pose set), or one error line (exit 2).",
     )
     parser.add_argument("study", help="the study file (TOML)")
+    add_engine_options(parser, scheduler=False)
     add_format_option(parser)
     parser.set_defaults(handler=validate_command)
 
@@ -33,13 +36,15 @@ def validate_command(arguments: argparse.Namespace) -> int:
     # A missing or unreadable study file is refused before the pipeline's imports (about a second).
     read_study_bytes(arguments.study)
     from robotol.report.metric_text import rpy_warning_lines
-    from robotol.study import load_study
+    from robotol.study import load_study, planned_evaluations
     from robotol.study.planning import plan_run
     from robotol.study.rpy_check import inflated_rpy_poses
 
     resolved = load_study(arguments.study)
     config = resolved.study.config
-    plan = plan_run(resolved)
+    # The time is estimated for a long study, or for any study when --workers asks about its workers.
+    workers = chosen_workers(arguments, planned_evaluations(resolved))
+    plan = plan_run(resolved, workers=workers, estimate_time=True if arguments.workers is not None else None)
     summary = {
         "valid": True,
         "study": config.study.name,
@@ -53,6 +58,8 @@ def validate_command(arguments: argparse.Namespace) -> int:
         "estimators": list(resolved.estimators),
         "planned_evaluations": plan.evaluations,
         "memory_budget_bytes": plan.memory_bytes,
+        "workers": plan.workers,
+        "evaluations_per_second": plan.rate,
         "estimated_seconds": plan.seconds,
         "estimate_basis": plan.basis,
         "unreachable_points": sum(len(pose_set.unreachable_names) for pose_set in resolved.pose_sets),
@@ -112,10 +119,10 @@ def _listed(names: tuple[str, ...], most: int = 5) -> str:
 
 def _plan_text(plan: RunPlan) -> str:
     """The run's cost in one line: memory budget and, for a long run, the estimated time and how it was found."""
-    memory = f"memory budget {plan.memory_bytes / 2**20:g} MiB"
+    memory = f"memory budget {plan.memory_bytes / 2**20:g} MiB per worker"
     if plan.seconds is None:
         return memory
-    return f"{memory}; estimated run time {_duration(plan.seconds)} ({plan.basis})"
+    return f"{memory}; estimated run time {_duration(plan.seconds)} on {plan.workers} worker(s) ({plan.basis})"
 
 
 def _duration(seconds: float) -> str:
