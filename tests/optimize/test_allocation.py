@@ -153,3 +153,33 @@ def test_bad_methods_are_refused():
 def test_costs_must_follow_the_model_factors():
     with pytest.raises(ValueError, match="factors"):
         allocate(PLANAR, _costs()[::-1], Target("min_sn_db", 21.0))
+
+
+def test_a_continuous_optimum_on_the_constraint_with_a_factor_at_its_bound_is_kept():
+    # SLSQP ends on the constraint with theta2 at its lower bound; shrinking theta1 exactly to the goal used to
+    # round to a factor of 1, the repair gave up, and the search fell back to the tightest design (cost 16.2
+    # against 10.9 for a feasible grid point).
+    model = MeanSquareModel(
+        ("theta1", "theta2"), np.array([[4.989916775272036, 9.072350737829863], [0.1, 0.0]]), "position", "m"
+    )
+    costs = [
+        FactorCost(
+            "theta1",
+            ReciprocalCost(a=1.9321070901410147, b=1.6266625694194503),
+            np.array([0.142782, 0.266495, 0.723625]),
+            (0.142782, 0.723625),
+        ),
+        FactorCost(
+            "theta2",
+            ExponentialCost(a=1.615579129330818, b=2.6121106063595265, c=3.6603030355918738),
+            np.array([0.199026, 0.911598]),
+            (0.199026, 0.911598),
+        ),
+    ]
+    target = Target("max_rms_error", 0.7056429747457309, "pooled")
+    result = allocate(model, costs, target, method="continuous", pareto_points=3, starts=4)
+    grid = allocate(model, costs, target, method="exhaustive")
+    assert result.feasible and result.converged
+    assert float(model.aggregate_mean_square(result.tolerances, "pooled")) <= target.max_mean_square
+    assert result.cost <= grid.cost and result.cost == pytest.approx(9.40835, rel=1e-5)
+    assert result.tolerances[1] == 0.199026

@@ -351,8 +351,11 @@ class _Continuous:
 
     def _repair(self, t: np.ndarray, ceiling: float) -> np.ndarray | None:
         """Clip into the bounds and remove a round-off excess over the ceiling; None if truly infeasible."""
-        # Aim a hair below the ceiling so that any order of summation finds the design feasible.
+        # Accept a hair below the ceiling so that any order of summation finds the design feasible, and shrink
+        # towards a little below that: a factor aimed exactly at the goal can round to 1 and leave the design a few
+        # ulps above it, which would reject a solver's optimum sitting on the constraint.
         goal = ceiling * (1.0 - 1e-12)
+        aim = ceiling * (1.0 - 4e-12)
         t = np.clip(t, self.lower, self.upper)
         worst = float(np.max(self.rows @ t**2))
         if worst > ceiling * (1.0 + 1e-4):
@@ -367,7 +370,7 @@ class _Continuous:
             active = free_part > 0.0
             if not np.any(active) or np.any(fixed_part > goal):
                 return None
-            factor = math.sqrt(max(0.0, float(np.min((goal - fixed_part[active]) / free_part[active]))))
+            factor = math.sqrt(max(0.0, float(np.min((aim - fixed_part[active]) / free_part[active]))))
             t = np.where(free, np.clip(t * factor, self.lower, self.upper), t)
             worst = float(np.max(self.rows @ t**2))
         return t if worst <= goal else None
