@@ -183,3 +183,18 @@ def test_a_continuous_optimum_on_the_constraint_with_a_factor_at_its_bound_is_ke
     assert float(model.aggregate_mean_square(result.tolerances, "pooled")) <= target.max_mean_square
     assert result.cost <= grid.cost and result.cost == pytest.approx(9.40835, rel=1e-5)
     assert result.tolerances[1] == 0.199026
+
+
+def test_a_search_whose_every_start_fails_is_not_reported_as_converged(monkeypatch):
+    from robotol.optimize import allocation as allocation_module
+
+    model = MeanSquareModel(("theta1", "theta2"), np.array([[1.0, 2.0]]), "position", "m")
+    costs = [
+        FactorCost(name, ReciprocalCost(a=0.0, b=1.0), np.array([0.01, 0.1]), (0.01, 0.1))
+        for name in ("theta1", "theta2")
+    ]
+    target = Target("max_rms_error", 0.1, "worst")  # far looser than the tightest design
+    monkeypatch.setattr(allocation_module._Continuous, "_repair", lambda self, t, ceiling: None)
+    result = allocate(model, costs, target, method="continuous", pareto_points=3, starts=2)
+    assert result.feasible and not result.converged
+    assert np.array_equal(result.tolerances, [0.01, 0.01])

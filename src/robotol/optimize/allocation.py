@@ -404,8 +404,11 @@ def _continuous(
     else:
         solution = solver.solve(ceiling, start_points(ceiling, None))
         if solution is None:
-            # Every start failed (the target sits at the tightest design, to round-off): that design meets it.
+            # Every start failed: the tightest design meets the target, but it is the optimum only when the target
+            # sits there (to round-off); otherwise the search failed and must not be reported as converged.
             chosen = solver.lower.copy()
+            if best_possible < ceiling * (1.0 - 1e-9):
+                converged, message = False, "no start of the solver ended within the target"
         else:
             chosen, converged, message = solution.tolerances, solution.converged, solution.message
         feasible = True
