@@ -5,7 +5,7 @@ import json
 import pytest
 
 from robotol.cli import main
-from robotol.evaluate._batch import DEFAULT_MEMORY_BYTES
+from robotol.evaluate.budget import DEFAULT_MEMORY_BYTES
 from robotol.study import load_study, run_study
 from robotol.study import pipeline as pipeline_module
 from robotol.study.planning import ESTIMATE_ABOVE, plan_run

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import argparse
 
+from robotol.cli._engine import add_engine_options, study_executor
 from robotol.cli._output import add_format_option, print_json
 from robotol.errors import InfeasibleTargetError, RobotolError
 
@@ -33,6 +34,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "result by Monte Carlo, and give the Pareto front of cost against S/N and a Sobol cross-check.",
     )
     parser.add_argument("study", metavar="study.toml", help="a study file with an [optimize] section")
+    add_engine_options(parser)
     add_format_option(parser)
     parser.set_defaults(handler=_run)
 
@@ -44,9 +46,13 @@ def _run(arguments: argparse.Namespace) -> int:
         optimization_text,
         unconverged_message,
     )
-    from robotol.study.optimize_section import optimize_study
+    from robotol.study.loader import read_study
+    from robotol.study.optimize_section import optimize_evaluations, optimize_study
+    from robotol.study.resolve import resolve_study
 
-    result = optimize_study(arguments.study)
+    study = read_study(arguments.study)
+    with study_executor(arguments, optimize_evaluations(resolve_study(study))) as executor:
+        result = optimize_study(study, executor=executor)
     if not result.feasible:
         raise InfeasibleTargetError(infeasible_message(result))
     if not result.allocation.converged:

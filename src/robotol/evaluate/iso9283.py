@@ -46,7 +46,7 @@ import numpy as np
 from robotol.design.experiment import scaled_deviations
 from robotol.design.factors import parameter_flat_indices
 from robotol.errors import RobotolError
-from robotol.evaluate._batch import DEFAULT_MEMORY_BYTES, bytes_per_evaluation, check_memory
+from robotol.evaluate.budget import DEFAULT_MEMORY_BYTES, bytes_per_evaluation, check_memory
 from robotol.evaluate.distributions import check_distribution, standard_multipliers
 from robotol.evaluate.poses import NominalPoses
 from robotol.kinematics import forward_kinematics, rpy_angles, wrap_angle

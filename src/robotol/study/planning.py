@@ -4,9 +4,11 @@ The time of a study over :data:`ESTIMATE_ABOVE` evaluations is estimated from a 
 machine: the Monte Carlo estimator on the study's own robot, response and first case, one block of samples at up
 to :data:`CALIBRATION_POSES` of its poses, timed twice (the faster counts, the first warms the caches). Every
 planned evaluation (an outer-array run, a Monte Carlo sample or a Jacobian at one pose) is priced at that rate,
-so the estimate follows the machine's current load and is a guide, not a promise.
+so the estimate follows the machine's current load and is a guide, not a promise. On W > 1 workers the time is
+divided by W x :data:`PARALLEL_EFFICIENCY` and the pool's start (:data:`POOL_START_SECONDS`) is added.
 
-Public names: ``RunPlan`` (frozen), ``plan_run(resolved, *, estimate_time=None) -> RunPlan``, ``ESTIMATE_ABOVE``.
+Public names: ``RunPlan`` (frozen), ``plan_run(resolved, *, workers=1, estimate_time=None) -> RunPlan``,
+``ESTIMATE_ABOVE``, ``PARALLEL_EFFICIENCY``, ``POOL_START_SECONDS``.
 """
 
 from __future__ import annotations
@@ -26,6 +28,12 @@ ESTIMATE_ABOVE = 10**8
 """Studies planning more evaluations than this get a run-time estimate."""
 CALIBRATION_POSES = 64
 """Most poses of the calibration run."""
+PARALLEL_EFFICIENCY = 0.9
+"""Speed-up per worker of a large study (benchmarks/scale.py measured 1.8x on two cores of the development
+machine); the rest goes to shipping tasks and merging their results."""
+POOL_START_SECONDS = 0.05
+"""Starting a local pool of worker processes and shipping its first tasks: about 20-50 ms on the development
+machine (a dask cluster's connection and its workers' first imports take longer, about a second)."""
 
 
 @dataclass(frozen=True)
@@ -37,11 +45,14 @@ class RunPlan:
     evaluations : int
         Kinematics evaluations planned (as :func:`robotol.study.planned_evaluations`).
     memory_bytes : int
-        The working-memory budget every estimator chunks under (``[run] memory_mib`` or the default).
+        The working-memory budget every estimator's task chunks under (``[run] memory_mib`` or the default; each
+        worker holds its own).
+    workers : int
+        The workers the estimate is for.
     seconds : float or None
-        Estimated run time of the estimators, or ``None`` when not estimated.
+        Estimated run time of the estimators on ``workers``, or ``None`` when not estimated.
     rate : float or None
-        Evaluations per second measured by the calibration.
+        Evaluations per second on one worker, measured by the calibration.
     calibration_evaluations : int
         Evaluations the calibration made (0 without one).
     basis : str
@@ -50,6 +61,7 @@ class RunPlan:
 
     evaluations: int
     memory_bytes: int
+    workers: int
     seconds: float | None
     rate: float | None
     calibration_evaluations: int
@@ -86,13 +98,15 @@ def _calibration_rate(resolved: ResolvedStudy) -> tuple[float, int]:
     return estimate.evaluations / max(best, 1e-9), evaluations
 
 
-def plan_run(resolved: ResolvedStudy, *, estimate_time: bool | None = None) -> RunPlan:
+def plan_run(resolved: ResolvedStudy, *, workers: int = 1, estimate_time: bool | None = None) -> RunPlan:
     """The planned evaluations, the memory budget and (above :data:`ESTIMATE_ABOVE` evaluations, or when
-    ``estimate_time`` is True) the estimated run time from a short calibration."""
+    ``estimate_time`` is True) the estimated run time on ``workers`` from a short calibration."""
     evaluations = planned_evaluations(resolved)
+    workers = max(1, int(workers))
     plan = RunPlan(
         evaluations=evaluations,
         memory_bytes=memory_budget(resolved),
+        workers=workers,
         seconds=None,
         rate=None,
         calibration_evaluations=0,
@@ -101,9 +115,12 @@ def plan_run(resolved: ResolvedStudy, *, estimate_time: bool | None = None) -> R
     if estimate_time is False or (estimate_time is None and evaluations <= ESTIMATE_ABOVE):
         return plan
     rate, spent = _calibration_rate(resolved)
+    seconds = evaluations / rate
+    if workers > 1:
+        seconds = POOL_START_SECONDS + seconds / (workers * PARALLEL_EFFICIENCY)
     return dataclasses.replace(
         plan,
-        seconds=evaluations / rate,
+        seconds=seconds,
         rate=rate,
         calibration_evaluations=spent,
         basis=f"calibrated on this machine: {spent} evaluations at {rate:.3g} per second",
