@@ -57,3 +57,20 @@ def test_too_few_poses_say_so_instead_of_calling_everything_redundant():
     found = identifiability(robot, parameters, poses)
     assert found.redundant == () and found.underdetermined and found.equations == 3
     assert "add poses for a full check" in found.lines()[-1]
+
+
+def test_memory_stays_linear_in_the_poses():
+    # The full SVD of the (3P, F) Jacobian stack built a 3P x 3P matrix: 14 GB of peak memory at 10,000 poses.
+    import tracemalloc
+
+    puma = load_robot("puma560")
+    joints = np.random.default_rng(0).uniform(-1.0, 1.0, size=(3000, puma.n_joints))
+    poses = joint_poses(puma, joints)
+    tracemalloc.start()
+    try:
+        found = identifiability(puma, ["theta1", "theta2", "a2", "d3", "base.yaw_deg"], poses)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert found.redundant == (("theta1", "base.yaw_deg"),)
+    assert peak < 64 * 2**20, f"peak {peak / 2**20:.0f} MiB for 3,000 poses"

@@ -163,7 +163,8 @@ def identifiability(
         representatives = [group[0] for group in duplicates]
         if matrix.shape[0] >= len(representatives):
             chosen = [kept.index(name) for name in representatives]
-            _, singular, right = np.linalg.svd(scaled[:, chosen], full_matrices=True)
+            # Only the right singular vectors are needed: the reduced SVD keeps memory linear in the poses.
+            _, singular, right = np.linalg.svd(scaled[:, chosen], full_matrices=False)
             distinct_rank = int(np.sum(singular > RANK_TOLERANCE * singular[0]))
             null = right[distinct_rank:].T  # the combinations that move nothing
             if null.size:
