@@ -82,13 +82,14 @@ def run_command(arguments: argparse.Namespace) -> int:
     check_output_directory(out, force=arguments.force, inputs=inputs)
     progress = progress_for()
     try:
-        with study_executor(arguments, planned_evaluations(load_study(study))) as executor:
-            result = run_study(study, progress=progress, executor=executor)
+        resolved = load_study(study)
+        with study_executor(arguments, planned_evaluations(resolved)) as executor:
+            result = run_study(resolved, progress=progress, executor=executor)
     finally:
         # Also on Ctrl-C: the bar's line is ended before the interruption is reported.
         progress.close()
     # The [iso9283] prediction is computed and rendered before anything is written, so that its failure leaves no DIR.
-    iso9283 = None if result.config.iso9283 is None else run_iso9283(study)
+    iso9283 = None if result.config.iso9283 is None else run_iso9283(resolved)
     extra = {} if iso9283 is None else {f"iso9283/{name}": data for name, data in iso9283_files(iso9283).items()}
     write_study_report(result, out, force=arguments.force, extra_files=extra)
     if arguments.format == "json":

@@ -48,8 +48,14 @@ ProgressCallback = Callable[[int, int], None]
 """Called as ``progress(done, total)`` in kinematics evaluations (forward kinematics or Jacobians)."""
 
 
-def load_study(path_or_config: str | os.PathLike[str] | StudyConfig | StudyFile) -> ResolvedStudy:
-    """Read (if a path), validate and resolve a study; every problem is a one-line ``StudyFileError``."""
+def load_study(path_or_config: str | os.PathLike[str] | StudyConfig | StudyFile | ResolvedStudy) -> ResolvedStudy:
+    """Read (if a path), validate and resolve a study; every problem is a one-line ``StudyFileError``.
+
+    A study that is already resolved is returned as it is, so a caller that resolved it once (to size a worker
+    pool, say) does not resolve it again.
+    """
+    if isinstance(path_or_config, ResolvedStudy):
+        return path_or_config
     if isinstance(path_or_config, StudyFile):
         study = path_or_config
     elif isinstance(path_or_config, StudyConfig):
@@ -368,7 +374,7 @@ def _alias_summary(resolved: ResolvedStudy) -> dict:
 
 
 def run_study(
-    path_or_config: str | os.PathLike[str] | StudyConfig | StudyFile,
+    path_or_config: str | os.PathLike[str] | StudyConfig | StudyFile | ResolvedStudy,
     *,
     progress: ProgressCallback | None = None,
     executor: concurrent.futures.Executor | None = None,
@@ -377,8 +383,9 @@ def run_study(
 
     Parameters
     ----------
-    path_or_config : path, StudyConfig or StudyFile
-        A study file, or a config built in Python (relative robot files resolve against the working directory).
+    path_or_config : path, StudyConfig, StudyFile or ResolvedStudy
+        A study file, or a config built in Python (relative robot files resolve against the working directory),
+        or a study :func:`load_study` already resolved.
     progress : callable, optional
         Called as ``progress(done, total)``, in kinematics evaluations, as the work proceeds.
     executor : concurrent.futures.Executor, optional
