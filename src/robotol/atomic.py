@@ -47,8 +47,10 @@ def _umask() -> int:
     return mask
 
 
-def _reason(error: OSError) -> str:
-    return error.strerror or str(error)
+def _reason(error: BaseException) -> str:
+    # shutil.rmtree's error callback hands over the exception as a BaseException; it is an OSError in practice.
+    strerror = error.strerror if isinstance(error, OSError) else None
+    return strerror or str(error)
 
 
 # --- checks of an output path, before any work ------------------------------------------------------------------

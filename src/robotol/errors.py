@@ -12,7 +12,14 @@ class UnknownNameError(RobotolError):
 
 
 class RobotFileError(RobotolError):
-    """A robot description (TOML file or inline table) that is malformed."""
+    """A robot description (TOML file or inline table) that is malformed.
+
+    ``key_path`` (the offending key, 0-based indices) and ``reason`` (the message after the key) are set when the
+    problem is at a key, so that a caller can locate it inside a larger file; otherwise they are None.
+    """
+
+    key_path: tuple[str | int, ...] | None = None
+    reason: str | None = None
 
 
 class KinematicsError(RobotolError):

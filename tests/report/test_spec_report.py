@@ -3,7 +3,12 @@
 import json
 import re
 
+import pytest
+
 from robotol.cli import main
+from robotol.errors import RobotolError
+from robotol.report.figures import spec_distribution_figure, yield_figure
+from robotol.study import run_study, study_from_text
 
 STUDY = """\
 schema_version = 1
@@ -63,3 +68,11 @@ def test_run_reports_the_yield(tmp_path, capsys):
     report = (out / "report.md").read_text(encoding="utf-8")
     assert "## Against the spec" in report and "figures/spec_distribution_position.png" in report
     assert "Cpu = (limit - mean) / (3 sigma)" in report
+
+
+@pytest.mark.parametrize("draw", [yield_figure, spec_distribution_figure])
+def test_a_yield_figure_without_a_limit_says_so(draw):
+    without_spec = STUDY.split("[spec]")[0].replace("samples = 4000", "samples = 200")
+    result = run_study(study_from_text(without_spec, origin="study.toml", base_directory="."))
+    with pytest.raises(RobotolError, match="study 'spec-report' has no spec limit on the position error"):
+        draw(result, "position")

@@ -124,8 +124,8 @@ def _interactions(arguments: argparse.Namespace) -> int:
     print(f"{array.name}: column(s) carrying the interaction of row column x column column ('-': none)")
     print(" " * (width + 1) + " ".join(f"{column + 1:>{width}}" for column in range(1, array.columns)))
     for first in range(array.columns - 1):
-        cells = [f"{texts[first][second]:>{width}}" for second in range(1, array.columns)]
-        print(f"{first + 1:>{width}} " + " ".join(cells))
+        line = [f"{texts[first][second]:>{width}}" for second in range(1, array.columns)]
+        print(f"{first + 1:>{width}} " + " ".join(line))
     return 0
 
 

@@ -4,6 +4,7 @@ robots show FILE.urdf [--base LINK --tip LINK]``: a URDF chain's joints, placeme
 from __future__ import annotations
 
 import argparse
+from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any
 
 from robotol.cli._output import add_format_option, print_json
@@ -84,7 +85,7 @@ def _list(arguments: argparse.Namespace) -> int:
     return 0
 
 
-def _table(rows: list[tuple[str, ...]]) -> str:
+def _table(rows: Sequence[tuple[str, ...]]) -> str:
     widths = [max(len(row[column]) for row in rows) for column in range(len(rows[0]))]
     lines = ["  ".join(cell.ljust(width) for cell, width in zip(row, widths, strict=True)).rstrip() for row in rows]
     return "\n".join(lines)
@@ -135,6 +136,7 @@ def _link_records(robot: Robot) -> list[dict[str, Any]]:
 def _urdf_records(robot: Robot) -> list[dict[str, Any]]:
     import numpy as np
 
+    assert robot.axes is not None  # a URDF robot has its joint axes (Robot checks it)
     records = []
     for name, joint_type, row, axis, limits in zip(
         robot.joint_names, robot.joint_types, robot.dh, robot.axes, robot.joint_limits, strict=True

@@ -178,8 +178,13 @@ def _whole_number(value: object) -> int | None:
 def _validated(levels: Sequence[int], interactions: Sequence[Sequence[int]]) -> tuple[tuple[int, ...], tuple]:
     if isinstance(levels, str | bytes) or not isinstance(levels, Sequence | np.ndarray):
         raise DesignError(f"factor levels must be a list of counts >= 2, got {levels!r}")
-    counts = tuple(_whole_number(level) for level in levels)
-    if not counts or any(level is None or level < 2 for level in counts):
+    counts: list[int] = []
+    for level in levels:
+        count = _whole_number(level)
+        if count is None or count < 2:
+            raise DesignError(f"factor levels must be one or more counts >= 2, got {list(levels)}")
+        counts.append(count)
+    if not counts:
         raise DesignError(f"factor levels must be one or more counts >= 2, got {list(levels)}")
     if isinstance(interactions, str | bytes) or not isinstance(interactions, Sequence | np.ndarray):
         raise DesignError(f"interactions must be a list of factor pairs, got {interactions!r}")
@@ -190,9 +195,11 @@ def _validated(levels: Sequence[int], interactions: Sequence[Sequence[int]]) -> 
             if isinstance(pair, str | bytes) or not isinstance(pair, Sequence | np.ndarray)
             else tuple(_whole_number(value) for value in pair)
         )
-        if members is None or len(members) != 2 or None in members:
+        if members is None or len(members) != 2:
             raise DesignError(f"interaction {pair!r}: expected a pair of 0-based factor numbers")
         first, second = members
+        if first is None or second is None:
+            raise DesignError(f"interaction {pair!r}: expected a pair of 0-based factor numbers")
         if first == second or not (0 <= first < len(counts) and 0 <= second < len(counts)):
             raise DesignError(
                 f"interaction {first + 1}x{second + 1} must join two different factors among 1 .. {len(counts)}"
@@ -287,6 +294,11 @@ def choose_array(
 
 
 @functools.cache
+def _sorted_triple(first: int, second: int, third: int) -> tuple[int, int, int]:
+    low, middle, high = sorted((first, second, third))
+    return low, middle, high
+
+
 def _groupings(codes: int, levels: int) -> tuple[tuple[int, ...], ...]:
     """Every level map from ``codes`` column codes to ``levels`` factor levels with the class sizes of ``c mod l``.
 
@@ -443,11 +455,11 @@ class _Search:
         two_level = [column for column, level in enumerate(self.array.levels) if level == 2]
         table = self.array.table
         where = {table[:, column].tobytes(): column for column in two_level}
-        triples = set()
+        triples: set[tuple[int, int, int]] = set()
         for first, second in itertools.combinations(two_level, 2):
             third = where.get((table[:, first] ^ table[:, second]).tobytes())
             if third is not None:
-                triples.add(tuple(sorted((first, second, third))))
+                triples.add(_sorted_triple(first, second, third))
         return sorted(triples)
 
     def _translations(self) -> np.ndarray:
@@ -559,7 +571,7 @@ class _Search:
     # ----- candidates -----------------------------------------------------------------------------------------
 
     def _general_options(self, level: int, used: int) -> list[_Candidate]:
-        specs = []
+        specs: list[tuple[tuple[int, ...], tuple[int, ...]]] = []
         for column, column_levels in enumerate(self.array.levels):
             if used >> column & 1 or column_levels < level:
                 continue
@@ -583,11 +595,13 @@ class _Search:
     def _regular_options(self, factor: int, used: int, span: frozenset) -> list[_Candidate]:
         """Candidates up to the symmetries that fix the columns used so far (see the module docstring)."""
         level = self.levels[factor]
+        # Called for regular arrays only (the search's other branch handles the rest).
+        assert self.regular is not None
         order, _ = self.regular
         inside = [column for column in self._span_columns(span) if not used >> column & 1]
         inside_set = set(self._span_columns(span))
         outside = [column for column in range(self.array.columns) if column not in inside_set]
-        options = []
+        options: list[_Candidate] = []
         if level <= order:
             for column in inside:
                 options.extend(self._candidate(level, (column,), m) for m in _groupings(order, level))
@@ -616,7 +630,7 @@ class _Search:
 
     def _line(self, first: int, second: int) -> tuple[int, int, int]:
         third = self.column_of[self._normalised(self.field.add[self.generators[first], self.generators[second]])]
-        return tuple(sorted((first, second, third)))
+        return _sorted_triple(first, second, third)
 
     # ----- search ---------------------------------------------------------------------------------------------
 
@@ -870,7 +884,9 @@ class _Search:
             for pair in itertools.combinations(range(len(self.levels)), 2)
             if pair not in self.pairs
         }
-        effects = [((factor,), mains[factor]) for factor in range(len(self.levels))]
+        effects: list[tuple[tuple[int, ...], np.ndarray]] = [
+            ((factor,), mains[factor]) for factor in range(len(self.levels))
+        ]
         effects += [(pair, product_basis(mains[pair[0]], mains[pair[1]])) for pair in self.pairs]
         aliases = []
         for effect, space in effects:

@@ -25,6 +25,7 @@ from robotol.design.factors import ToleranceCases, parameter_flat_indices
 from robotol.design.inner import InnerDesign
 from robotol.design.noise import NoisePlan, noise_plan
 from robotol.errors import DesignError
+from robotol.kinematics.robot import Robot
 
 
 def scaled_deviations(
@@ -70,7 +71,7 @@ class CrossedExperiment:
         Indices into the flat vector of ``robot.parameter_names()`` of the toleranced parameters. Read-only.
     """
 
-    robot: object
+    robot: Robot
     cases: InnerDesign | ToleranceCases
     noise: NoisePlan
     parameter_indices: np.ndarray

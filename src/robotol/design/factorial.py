@@ -17,7 +17,7 @@ def _level_counts(levels: Sequence[int]) -> tuple[int, ...]:
     if isinstance(levels, str | bytes) or not isinstance(levels, Sequence | np.ndarray):
         raise DesignError(f"full factorial levels must be one or more counts >= 2, got {levels!r}")
     message = f"full factorial levels must be one or more counts >= 2, got {list(levels)}"
-    counts = []
+    counts: list[int] = []
     for level in levels:
         # bool is an Integral but no level count; 2.0 is accepted, 2.5 and NaN are not silently truncated.
         if isinstance(level, bool | np.bool_) or not isinstance(level, numbers.Real):

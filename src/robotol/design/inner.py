@@ -134,16 +134,16 @@ def inner_design(
     chosen = get_array(array) if isinstance(array, str) else array
     if columns is None:
         free = list(range(chosen.columns))
-        picked = []
+        matched: list[int] = []
         for factor in factors:
             match = next((column for column in free if chosen.levels[column] == factor.levels), None)
             if match is None:
                 raise DesignError(
                     f"array {chosen.name} has no free {factor.levels}-level column for factor {factor.name!r}"
                 )
-            picked.append(match)
+            matched.append(match)
             free.remove(match)
-        return _build(factors, chosen, tuple(picked))
+        return _build(factors, chosen, tuple(matched))
     picked = tuple(int(column) for column in columns)
     if len(picked) != len(factors):
         raise DesignError(f"{len(picked)} inner columns {list(picked)} given for {len(factors)} factors")

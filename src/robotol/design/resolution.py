@@ -438,7 +438,10 @@ def _describe(
     table = np.asarray(array.table)[:, list(columns)]
     all_pairs = list(itertools.combinations(range(factors), 2))
     if regular is not None:
-        carried = {pair: set(regular.carriers[(columns[pair[0]], columns[pair[1]])]) for pair in all_pairs}
+        # Keyed by pair; looked up by an effect (a pair) too.
+        carried: dict[tuple[int, ...], set[int]] = {
+            pair: set(regular.carriers[(columns[pair[0]], columns[pair[1]])]) for pair in all_pairs
+        }
 
         def overlaps(effect: tuple[int, ...], pair: tuple[int, int]) -> bool:
             space = {columns[effect[0]]} if len(effect) == 1 else carried[effect]
@@ -447,7 +450,9 @@ def _describe(
         interaction_cols = tuple(tuple(sorted(carried[pair])) for pair in pairs)
     else:
         mains = [column_basis(array, column) for column in columns]
-        spaces = {pair: product_basis(mains[pair[0]], mains[pair[1]]) for pair in all_pairs}
+        spaces: dict[tuple[int, ...], np.ndarray] = {
+            pair: product_basis(mains[pair[0]], mains[pair[1]]) for pair in all_pairs
+        }
 
         def overlaps(effect: tuple[int, ...], pair: tuple[int, int]) -> bool:
             space = mains[effect[0]] if len(effect) == 1 else spaces[effect]

@@ -211,8 +211,8 @@ def _pose_major_counts(per_pose: np.ndarray, bins: HistogramBins, mask: np.ndarr
         bins=bins,
         spec_poses=mask,
         samples=int(per_pose.shape[2]),
-        within=np.sum(ok, axis=2, dtype=np.int64),
-        within_all=np.sum(np.all(ok if every else ok[:, mask], axis=1), axis=1, dtype=np.int64),
+        within=ok.sum(axis=2, dtype=np.int64),
+        within_all=np.all(ok if every else ok[:, mask], axis=1).sum(axis=1, dtype=np.int64),
         histogram=histogram,
         worst_histogram=worst_histogram,
         maximum=np.full(per_pose.shape[:2], -np.inf) if empty else np.max(per_pose, axis=2),
@@ -259,7 +259,7 @@ def population_piece(
         worst = np.max(per_pose if mask.all() else per_pose[:, mask], axis=1)
     empty = robots == 0
     return PopulationPiece(
-        within=np.sum(per_pose <= bins.limit, axis=2, dtype=np.int64),
+        within=(per_pose <= bins.limit).sum(axis=2, dtype=np.int64),
         histogram=_bincount(bins.index(per_pose), bins.count + 2),
         maximum=np.full(per_pose.shape[:2], -np.inf) if empty else np.max(per_pose, axis=2),
         minimum=np.full(per_pose.shape[:2], np.inf) if empty else np.min(per_pose, axis=2),

@@ -131,6 +131,9 @@ def _urdf_columns(robot: Robot, parameters: np.ndarray) -> tuple[list, list, tup
     tilt of the axis about ``e`` is ``Rot(e) M Rot(e)^T``, a rotation about ``R P e`` through the placement origin
     followed by the opposite one about ``R P M e`` through the frame after the motion.
     """
+    # Robot checks that a URDF robot has its joint axes (and only a URDF robot reaches here).
+    assert robot.axes is not None
+    joint_axes = robot.axes
     batch = parameters.shape[:-2]
     rotation = np.broadcast_to(robot.base[:3, :3], (*batch, 3, 3))
     position = np.broadcast_to(robot.base[:3, 3], (*batch, 3))
@@ -165,12 +168,12 @@ def _urdf_columns(robot: Robot, parameters: np.ndarray) -> tuple[list, list, tup
             rotation_about(_axes_first(yawed[..., :, 1]), point),
             rotation_about(_axes_first(before[..., :, 2]), point),
         ]
-        axis = _axes_first(placement_rotation @ robot.axes[joint])
+        axis = _axes_first(placement_rotation @ joint_axes[joint])
         if robot.joint_types[joint] == "revolute":
             columns.append(rotation_about(axis, point))
         else:
             columns.append((axis, zero))
-        for direction in tilt_directions(robot.axes[joint]):
+        for direction in tilt_directions(joint_axes[joint]):
             first = _axes_first(placement_rotation @ direction)
             second = _axes_first(after_rotation @ direction)
             moved = _cross(first, end_point - point) - _cross(second, end_point - _axes_first(after_point))

@@ -8,9 +8,10 @@ These are the building blocks of the URDF chain in :mod:`robotol.kinematics.forw
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 
-def rotations_from_rpy(roll: np.ndarray, pitch: np.ndarray, yaw: np.ndarray) -> np.ndarray:
+def rotations_from_rpy(roll: ArrayLike, pitch: ArrayLike, yaw: ArrayLike) -> np.ndarray:
     """``Rz(yaw) Ry(pitch) Rx(roll)`` (the URDF ``rpy`` convention), shape (..., 3, 3) from angles of shape (...)."""
     roll, pitch, yaw = np.broadcast_arrays(*(np.asarray(angle, dtype=float) for angle in (roll, pitch, yaw)))
     cr, sr = np.cos(roll), np.sin(roll)

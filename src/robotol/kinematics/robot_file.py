@@ -14,7 +14,7 @@ import tomllib
 from collections.abc import Mapping
 from importlib import resources
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal, TypeVar
 
 import numpy as np
 
@@ -30,7 +30,7 @@ LENGTH_UNITS = ("m", "cm", "mm", "in", "ft")
 TOP_LEVEL_KEYS = ("name", "description", "source", "convention", "length_unit", "base", "tool", "links")
 LINK_KEYS = ("joint", "theta_offset_deg", "d", "a", "alpha_deg", "limits_deg", "limits")
 TRANSFORM_KEYS = ("xyz", "rpy_deg")
-DH_CONVENTIONS = ("standard", "modified")
+DH_CONVENTIONS: tuple[Literal["standard", "modified"], ...] = ("standard", "modified")
 """Conventions of a robot TOML file (a URDF robot comes from a URDF file)."""
 DEFAULT_REVOLUTE_LIMITS_DEG = (-180.0, 180.0)
 MAX_ROBOT_FILE_BYTES = 16 * 2**20
@@ -98,7 +98,10 @@ def _numbers(path: KeyPath, value: Any, count: int, bound: float, unit: str) -> 
     return [_number((*path, index), item, bound, unit) for index, item in enumerate(value)]
 
 
-def _choice(path: KeyPath, value: Any, choices: tuple[str, ...]) -> str:
+_Choice = TypeVar("_Choice", bound=str)
+
+
+def _choice(path: KeyPath, value: Any, choices: tuple[_Choice, ...]) -> _Choice:
     if value not in choices:
         raise _Problem(path, f"{value!r} is not one of {', '.join(choices)}")
     return value

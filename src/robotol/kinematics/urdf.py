@@ -154,6 +154,13 @@ def _number(origin: str, where: str, text: str | None, default: float) -> float:
     return _numbers(origin, where, text, (default,))[0]
 
 
+def _vector(
+    origin: str, where: str, text: str | None, default: tuple[float, float, float]
+) -> tuple[float, float, float]:
+    x, y, z = _numbers(origin, where, text, default)
+    return x, y, z
+
+
 def _parse_joint(origin: str, element: ElementTree.Element) -> UrdfJoint:
     name = element.get("name")
     if not name:
@@ -170,8 +177,8 @@ def _parse_joint(origin: str, element: ElementTree.Element) -> UrdfJoint:
             raise _fail(origin, where, f"has no <{role} link=...>")
         ends[role] = link
     origin_tag = element.find("origin")
-    xyz = _numbers(origin, f"{where}: origin xyz", None if origin_tag is None else origin_tag.get("xyz"), (0.0,) * 3)
-    rpy = _numbers(origin, f"{where}: origin rpy", None if origin_tag is None else origin_tag.get("rpy"), (0.0,) * 3)
+    xyz = _vector(origin, f"{where}: origin xyz", None if origin_tag is None else origin_tag.get("xyz"), (0.0,) * 3)
+    rpy = _vector(origin, f"{where}: origin rpy", None if origin_tag is None else origin_tag.get("rpy"), (0.0,) * 3)
     transform = np.eye(4)
     transform[:3, :3] = rotations_from_rpy(*rpy)
     transform[:3, 3] = xyz
@@ -347,6 +354,8 @@ def robot_from_urdf(
         if joint.joint_type == "continuous":
             limits.append(CONTINUOUS_LIMITS)
         else:
+            # The parser refuses a revolute or prismatic joint without <limit>, so these have limits.
+            assert joint.limits is not None
             lower, upper = joint.limits
             limits.append((lower * scale, upper * scale) if prismatic else (lower, upper))
         joint_types.append("prismatic" if prismatic else "revolute")

@@ -33,7 +33,7 @@ from robotol.errors import DesignError, RobotolError, UnknownNameError
 from robotol.evaluate.budget import DEFAULT_MEMORY_BYTES, rows_within
 from robotol.evaluate.engine import run_tasks
 from robotol.evaluate.sn import sn_from_mean_square
-from robotol.optimize.costs import FactorCost
+from robotol.optimize.costs import ExponentialCost, FactorCost, GradeTable, ReciprocalCost
 from robotol.optimize.model import MeanSquareModel, Target
 
 Method = Literal["auto", "exhaustive", "continuous"]
@@ -163,7 +163,22 @@ def _readonly(array: np.ndarray) -> np.ndarray:
 
 def _total_cost(costs: Sequence[FactorCost], tolerances: np.ndarray) -> np.ndarray:
     """Total cost (...) of tolerance sets (..., F) for continuous models."""
-    return sum(np.asarray(cost.model.cost(tolerances[..., index])) for index, cost in enumerate(costs))
+    return sum(
+        (np.asarray(cost.model.cost(tolerances[..., index])) for index, cost in enumerate(costs)),
+        np.zeros(tolerances.shape[:-1]),
+    )
+
+
+def _bounds(cost: FactorCost) -> tuple[float, float]:
+    """The bounds of a factor searched continuously (the continuous search is chosen only when all have them)."""
+    assert cost.bounds is not None
+    return cost.bounds
+
+
+def _continuous_model(cost: FactorCost) -> ReciprocalCost | ExponentialCost:
+    """The cost model of a factor searched continuously (never a grade table, as for :func:`_bounds`)."""
+    assert not isinstance(cost.model, GradeTable)
+    return cost.model
 
 
 def _pareto(cost: np.ndarray, sn_db: np.ndarray, tolerances: np.ndarray) -> ParetoFront:
@@ -191,7 +206,7 @@ def search_range(method: str, costs: Sequence[FactorCost], max_combinations: int
     chosen = _choose_method(method, costs, max_combinations)
     if chosen == "exhaustive":
         return chosen, np.array([cost.grades[0] for cost in costs]), np.array([cost.grades[-1] for cost in costs])
-    return chosen, np.array([cost.bounds[0] for cost in costs]), np.array([cost.bounds[1] for cost in costs])
+    return chosen, np.array([_bounds(cost)[0] for cost in costs]), np.array([_bounds(cost)[1] for cost in costs])
 
 
 def _choose_method(method: str, costs: Sequence[FactorCost], max_combinations: int) -> str:
@@ -293,8 +308,8 @@ class _Continuous:
     def __init__(self, model: MeanSquareModel, costs: Sequence[FactorCost], aggregate: str):
         self.costs = costs
         self.rows = model.rows(aggregate)
-        self.lower = np.array([cost.bounds[0] for cost in costs])
-        self.upper = np.array([cost.bounds[1] for cost in costs])
+        self.lower = np.array([_bounds(cost)[0] for cost in costs])
+        self.upper = np.array([_bounds(cost)[1] for cost in costs])
         self.scale = float(_total_cost(costs, self.lower))  # objective of order one
         self.evaluations = 0
 
@@ -304,7 +319,9 @@ class _Continuous:
 
     def gradient(self, x: np.ndarray) -> np.ndarray:
         t = np.exp(x)
-        return np.array([cost.model.log_derivative(t[i]) for i, cost in enumerate(self.costs)]) / self.scale
+        return (
+            np.array([_continuous_model(cost).log_derivative(t[i]) for i, cost in enumerate(self.costs)]) / self.scale
+        )
 
     def feasible_start(self, ceiling: float) -> np.ndarray:
         """The upper bounds shrunk uniformly until feasible (clipped at the lower bounds)."""
@@ -454,7 +471,7 @@ def _widening(
         limits[index] = (
             np.inf if not np.any(effective) else float(np.min(np.sqrt(room[effective] / rows[effective, index])))
         )
-    loosest = np.array([cost.grades[-1] if method == "exhaustive" else cost.bounds[1] for cost in costs], dtype=float)
+    loosest = np.array([cost.grades[-1] if method == "exhaustive" else _bounds(cost)[1] for cost in costs], dtype=float)
     effect = np.any(rows > 0.0, axis=0)
     widenable = tuple(
         cost.name
@@ -522,7 +539,7 @@ def allocate(
     if chosen_method == "exhaustive":
         tightest = np.array([cost.grades[0] for cost in costs])
     else:
-        tightest = np.array([cost.bounds[0] for cost in costs])
+        tightest = np.array([_bounds(cost)[0] for cost in costs])
     best_sn = float(sn_from_mean_square(model.aggregate_mean_square(tightest, target.aggregate)))
     limits, widenable, no_effect = _widening(model, costs, tolerances, target, chosen_method)
     if chosen_method == "continuous":

@@ -287,6 +287,7 @@ def confirm_yield(
         executor=executor,
     )
     population = estimate.population
+    assert population is not None  # a Monte Carlo run given a limit counts its population
     if target.reading == "worst-pose":
         spec = np.flatnonzero(target.spec_poses)
         worst = spec[int(np.argmin(population.yield_pose[0, spec]))]

@@ -111,7 +111,7 @@ def _case_table(table: CaseTableComparison) -> ResultTable:
         ]
     rows = []
     for index, case in enumerate(printed.case_numbers):
-        row = [case]
+        row: list[int | str] = [case]
         # Tolerances as the paper prints them: three decimals for lengths, two for angles.
         row += [
             f"{value:.2f}" if unit == "deg" else f"{value:.3f}"

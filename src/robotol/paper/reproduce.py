@@ -203,6 +203,7 @@ def _three_sigma_yield(config: StudyConfig, executor=None) -> anomalies.ThreeSig
         limit=error,
         executor=executor,
     ).population
+    assert sampled is not None  # a Monte Carlo run given a limit counts its population
     return anomalies.ThreeSigmaYield(
         case=tightest + 1,
         error=error,

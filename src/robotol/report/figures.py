@@ -14,10 +14,13 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from robotol.errors import RobotolError
 from robotol.study.result import StudyAnalysis, StudyResult
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure as MatplotlibFigure
+
+    from robotol.study.spec_result import SpecResponse
 
 _COLOURS = {"taguchi": "#1f77b4", "montecarlo": "#d62728", "analytic": "#2ca02c"}
 _MARKERS = {"taguchi": "o", "montecarlo": "s", "analytic": "^"}
@@ -73,7 +76,7 @@ def sn_per_case_figure(result: StudyResult, response: str) -> Figure:
             color=_COLOURS.get(estimate.estimator),
             label=_LABELS.get(estimate.estimator, estimate.estimator),
         )
-        if estimate.sn_low is not None and result.poses.joints.shape[0] == 1:
+        if estimate.sn_low is not None and estimate.sn_high is not None and result.poses.joints.shape[0] == 1:
             low, high = estimate.sn_low[:, 0], estimate.sn_high[:, 0]
             axes.errorbar(
                 cases + shift,
@@ -176,9 +179,19 @@ MAX_DISTRIBUTION_PANELS = 64
 """Cases drawn one panel each in the distribution figure; beyond it the figure overlays the CDFs."""
 
 
+def _spec_response(result: StudyResult, response: str) -> SpecResponse:
+    """The spec result of ``response``; RobotolError when the study set no limit on it."""
+    spec = None if result.spec is None else result.spec.response(response)
+    if spec is None:
+        raise RobotolError(
+            f"study {result.config.study.name!r} has no spec limit on the {response} error: no yield to draw"
+        )
+    return spec
+
+
 def spec_distribution_figure(result: StudyResult, response: str) -> Figure:
     """Per case: the histogram and CDF of the worst spec pose's error per robot, with the limit drawn."""
-    spec = result.spec.response(response)
+    spec = _spec_response(result, response)
     edges = np.asarray(spec.histogram_edges)
     cases = spec.cases
     title = f"{response.capitalize()} error at the worst spec pose per robot, against {spec.limit:g} {spec.unit}"
@@ -224,7 +237,7 @@ def spec_distribution_figure(result: StudyResult, response: str) -> Figure:
 
 def yield_figure(result: StudyResult, response: str) -> Figure:
     """Yield of every case (Monte Carlo with its interval) beside the first-order yield at the worst pose."""
-    spec = result.spec.response(response)
+    spec = _spec_response(result, response)
     numbers = np.array([case.case for case in spec.cases])
     values = np.array([case.yield_fraction for case in spec.cases]) * 100.0
     low = np.array([case.yield_low for case in spec.cases]) * 100.0
