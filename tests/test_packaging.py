@@ -120,3 +120,9 @@ def test_readme_states_the_minimum_versions_ci_tests():
     for name, version in _pins().items():
         assert f"{name} {version}" in section
     assert f"Python {PROJECT['project']['requires-python'].removeprefix('>=')}" in section
+
+
+def test_the_package_is_marked_as_typed_and_ships_the_marker():
+    assert (ROOT / "src" / "robotol" / "py.typed").is_file()
+    assert "py.typed" in PROJECT["tool"]["setuptools"]["package-data"]["robotol"]
+    assert PROJECT["tool"]["mypy"]["files"] == ["src"]

@@ -59,12 +59,15 @@ def iso9283_sentence(result: Iso9283StudyResult) -> str:
     if count == 1:
         where = "at the one reachable pose"
     parts = []
+    # A limit given, the share of robots within it at every pose is counted.
     if statistics.ap_limit is not None:
+        assert statistics.ap_within_all is not None
         parts.append(
             f"{_percent(statistics.ap_within_all)} of robots meet AP <= "
             f"{format_number(statistics.ap_limit * scale)} {unit}"
         )
     if statistics.rp_limit is not None:
+        assert statistics.rp_within_all is not None
         parts.append(
             f"{_percent(statistics.rp_within_all)} meet RP <= {format_number(statistics.rp_limit * scale)} {unit}"
         )
@@ -170,7 +173,8 @@ def _distribution_figure(result: Iso9283StudyResult, which: str) -> Figure:
     top = float(values.max())
     if limit is not None:
         top = max(top, limit * scale * 1.05)
-    bins = np.linspace(0.0, top if top > 0 else 1.0, 41)
+    # As a list: matplotlib's type hints take a sequence of floats for the bin edges, not an array.
+    bins = np.linspace(0.0, top if top > 0 else 1.0, 41).tolist()
     for index, name in enumerate(result.pose_names):
         axes.hist(values[:, index], bins=bins, histtype="step", linewidth=1.2, label=name)
     if limit is not None:

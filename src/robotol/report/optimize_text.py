@@ -14,6 +14,7 @@ import math
 from typing import Any
 
 from robotol.optimize.run import OptimizationResult
+from robotol.optimize.yield_target import YieldAllocation
 from robotol.report.format import format_number
 
 
@@ -21,8 +22,8 @@ def _by_factor(result: OptimizationResult, values) -> dict[str, float]:
     return {factor.parameter: float(value) for factor, value in zip(result.factors, values, strict=True)}
 
 
-def _yield_target_text(result: OptimizationResult) -> str:
-    target = result.yield_allocation.target
+def _yield_target_text(result: OptimizationResult, found: YieldAllocation) -> str:
+    target = found.target
     where = "at the worst spec pose" if target.reading == "worst-pose" else "at every spec pose at once"
     return (
         f"min_yield = {target.min_yield:g} ({result.allocation.response} error within {target.shown_limit:g} "
@@ -32,7 +33,7 @@ def _yield_target_text(result: OptimizationResult) -> str:
 
 def _target_text(result: OptimizationResult) -> str:
     if result.yield_allocation is not None:
-        return _yield_target_text(result)
+        return _yield_target_text(result, result.yield_allocation)
     target = result.allocation.target
     where = "at every pose" if target.aggregate == "worst" else "of the mean square pooled over the poses"
     if target.kind == "min_sn_db":
@@ -135,7 +136,7 @@ def optimization_document(result: OptimizationResult) -> dict[str, Any]:
         "contribution_of": _share_of(result),
     }
     if result.yield_allocation is not None:
-        data["yield"] = _yield_document(result)
+        data["yield"] = _yield_document(result, result.yield_allocation)
     if result.sobol is not None:
         data["sobol"] = {
             "first_order": _by_factor(result, result.sobol.first_order_mean),
@@ -159,8 +160,7 @@ def optimization_document(result: OptimizationResult) -> dict[str, Any]:
     return data
 
 
-def _yield_document(result: OptimizationResult) -> dict[str, Any]:
-    found = result.yield_allocation
+def _yield_document(result: OptimizationResult, found: YieldAllocation) -> dict[str, Any]:
     target = found.target
     confirmation = result.yield_confirmation
     spec_names = [name for name, used in zip(result.pose_names, target.spec_poses, strict=True) if used]
@@ -190,8 +190,7 @@ def _yield_document(result: OptimizationResult) -> dict[str, Any]:
     }
 
 
-def _yield_lines(result: OptimizationResult) -> list[str]:
-    found = result.yield_allocation
+def _yield_lines(result: OptimizationResult, found: YieldAllocation) -> list[str]:
     target = found.target
     lines = [
         f"yield (first order): {found.first_order_yield:.6g} "
@@ -263,7 +262,7 @@ def optimization_text(result: OptimizationResult, data: dict[str, Any]) -> str:
         f"{allocation.unit}; {where}",
     ]
     if result.yield_allocation is not None:
-        lines += _yield_lines(result)
+        lines += _yield_lines(result, result.yield_allocation)
     if result.confirmation is not None:
         confirmation = result.confirmation
         lines.append(

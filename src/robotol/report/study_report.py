@@ -110,7 +110,7 @@ def _response_findings(result: StudyResult, analysis: StudyAnalysis) -> list[str
                 f"{choice.rms_reduction_percent:.1f} % lower{_paper_measure(result, choice)}."
             )
     else:
-        lines += _tightening_findings(result, analysis, unit)
+        lines += _tightening_findings(result, analysis, basis, unit)
     # A factor with no first-order effect is not "cheap to widen": its tolerance does not matter (said once, in
     # the identifiability finding).
     no_effect = set() if result.identifiability is None else set(result.identifiability.no_effect)
@@ -173,11 +173,15 @@ def _paper_measure(result: StudyResult, choice: DirectTighteningChoice) -> str:
     return f" (paper's measure {choice.paper_percent:.2f} %)"
 
 
-def _tightening_findings(result: StudyResult, analysis: StudyAnalysis, unit: str) -> list[str]:
-    basis = analysis.tightening_basis
-    chooser = basis.estimators.index(basis.chosen_by)
+def _chosen_sn(basis: TighteningBasis, item: TightenedSet) -> float:
+    value = item.sn[basis.estimators.index(basis.chosen_by)]
+    assert value is not None  # the estimator that chooses evaluates every set it compares
+    return value
+
+
+def _tightening_findings(result: StudyResult, analysis: StudyAnalysis, basis: TighteningBasis, unit: str) -> list[str]:
     reference = basis.reference
-    reference_sn = reference.sn[chooser]
+    reference_sn = _chosen_sn(basis, reference)
     lines = [
         f"Tightening choices: {basis.description}. All loose ({_where(reference)}): S/N {reference_sn:.3f} dB "
         f"({basis.chosen_by}{_other_sn(basis, reference)}), RMS {analysis.response} error "
@@ -204,7 +208,7 @@ def _tightening_findings(result: StudyResult, analysis: StudyAnalysis, unit: str
     if len(analysis.tightening) > len(shown):
         lines.append(f"Tighten {len(shown) + 1} .. {len(analysis.tightening)}: see the tightening table.")
     best = basis.best_levels
-    observed = best.sn[chooser]
+    observed = _chosen_sn(basis, best)
     lines.append(
         f"Confirmation at the best level of every factor ({', '.join(best.tightened) or 'none'} tightened): additive "
         f"model {best.predicted_sn:.3f} dB against {observed:.3f} dB {basis.chosen_by} "
@@ -221,6 +225,7 @@ def _spread_text(spread: DeviationSpread) -> str:
         return "the outer array's three levels -t, 0, +t, E[d^2] = 2t^2/3"
     if spread.kind == "uniform":
         return "uniform on +-t, E[d^2] = t^2/3"
+    assert spread.k is not None  # a normal or truncated normal spread has its k
     k = format_number(float(spread.k))
     if spread.kind == "normal":
         return f"normal sigma = t/{k}, E[d^2] = " + ("t^2" if spread.k == 1.0 else f"t^2/{k}^2")
@@ -288,7 +293,7 @@ def _percent(fraction: float) -> str:
 
 def spec_findings(result: StudyResult) -> list[str]:
     """The yield of the best case and of the chosen case (the analysis's best levels) against each spec limit."""
-    lines = []
+    lines: list[str] = []
     if result.spec is None:
         return lines
     for spec in result.spec.responses:

@@ -11,12 +11,18 @@ import numpy as np
 
 from robotol.report.figures import Figure, new_figure, png_bytes
 from robotol.study.result import StudyResult
-from robotol.study.workspace import WorkspaceResponse
+from robotol.study.workspace import WorkspaceResponse, WorkspaceSummary
 from robotol.study.workspace_tables import case_text
 
 MAX_HEAT_MAP_CELLS = 24
 """Most cells per axis of the joint-space heat map of a sample (about two poses a cell; a grid keeps its points)."""
 _COLOUR_MAP = "viridis"
+
+
+def _workspace(result: StudyResult) -> WorkspaceSummary:
+    # A view is one of result.workspace.responses, so a result drawn with one has its workspace.
+    assert result.workspace is not None
+    return result.workspace
 
 
 def _rows(result: StudyResult, view: WorkspaceResponse) -> np.ndarray:
@@ -29,7 +35,7 @@ def tool_position_map(result: StudyResult, view: WorkspaceResponse) -> Figure:
     unreachable Cartesian points as grey crosses."""
     positions = np.asarray(result.poses.position)[_rows(result, view)]
     unreachable = np.concatenate(
-        [pose_set.unreachable_positions.reshape(-1, 3) for pose_set in result.workspace.pose_sets]
+        [pose_set.unreachable_positions.reshape(-1, 3) for pose_set in _workspace(result).pose_sets]
     )
     figure = new_figure(figsize=(9.0, 4.0))
     axes_pair = figure.subplots(1, 2)
@@ -64,7 +70,7 @@ def tool_position_map(result: StudyResult, view: WorkspaceResponse) -> Figure:
 
 def joint_heat_map(result: StudyResult, view: WorkspaceResponse) -> Figure | None:
     """Mean per-pose S/N over two joints of the first joint-space pose set (its map joints), or ``None``."""
-    pose_set = next((item for item in result.workspace.pose_sets if item.space == "joint"), None)
+    pose_set = next((item for item in _workspace(result).pose_sets if item.space == "joint"), None)
     if pose_set is None or len(pose_set.region_axes) < 2:
         return None
     first, second = pose_set.region_axes[:2]

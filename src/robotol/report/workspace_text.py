@@ -29,6 +29,7 @@ def _poses(count: int) -> str:
 def _share_text(view: WorkspaceResponse) -> str:
     if view.threshold_db is None:
         return "no S/N threshold given ([workspace] sn_threshold_db)"
+    assert view.share_poses is not None  # counted whenever a threshold is given
     text = f"{_percent(view.share_poses)} of the {len(view.pose_names)} generated poses"
     if view.share_volume is not None:
         text += f" and {_percent(view.share_volume)} of the reachable Cartesian volume"
