@@ -17,8 +17,10 @@ import signal
 import stat
 import tempfile
 import threading
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
+from types import FrameType
+from typing import Any
 
 from robotol._version import __version__
 from robotol.errors import OutputError
@@ -337,6 +339,10 @@ def _signals_to_guard() -> list[signal.Signals]:
     return numbers
 
 
+_Handler = Callable[[int, FrameType | None], Any] | int | signal.Handlers | None
+"""What ``signal.getsignal`` returns and ``signal.signal`` takes back."""
+
+
 @contextlib.contextmanager
 def _guarded_write() -> Iterator[_SignalGuard]:
     """Install the signal handlers for the duration of a write only, then put the previous ones back.
@@ -346,7 +352,7 @@ def _guarded_write() -> Iterator[_SignalGuard]:
     handler, so the process ends with the signal's conventional status (128 + the signal number in a shell).
     """
     guard = _SignalGuard()
-    previous: dict[int, object] = {}
+    previous: dict[int, _Handler] = {}
     if threading.current_thread() is threading.main_thread():
         for number in _signals_to_guard():
             current = signal.getsignal(number)
@@ -367,9 +373,9 @@ def _guarded_write() -> Iterator[_SignalGuard]:
         _restore(previous)
 
 
-def _restore(previous: dict[int, object]) -> None:
+def _restore(previous: dict[int, _Handler]) -> None:
     for number, handler in previous.items():
-        signal.signal(number, handler)  # type: ignore[arg-type]
+        signal.signal(number, handler)
 
 
 # --- writing ---------------------------------------------------------------------------------------------------

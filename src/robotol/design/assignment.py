@@ -29,7 +29,7 @@ import itertools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Literal
+from typing import Literal, SupportsFloat, SupportsIndex
 
 import numpy as np
 
@@ -164,10 +164,10 @@ def _label(factors: Sequence[int]) -> str:
 
 def _whole_number(value: object) -> int | None:
     # Accept ints and integral floats (numpy scalars included); refuse bools, text, NaN and fractions.
-    if isinstance(value, bool | str | bytes):
+    if isinstance(value, bool | str | bytes) or not isinstance(value, SupportsFloat | SupportsIndex):
         return None
     try:
-        number = float(value)  # type: ignore[arg-type]
+        number = float(value)
     except (TypeError, ValueError):
         return None
     if not math.isfinite(number) or not number.is_integer():

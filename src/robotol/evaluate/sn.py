@@ -11,6 +11,8 @@ Public names: ``SN_KINDS``, ``SNKind``, ``sn_smaller_the_better``, ``sn_larger_t
 
 from __future__ import annotations
 
+from typing import cast
+
 import numpy as np
 
 from robotol.errors import DesignError, UnknownNameError
@@ -89,7 +91,7 @@ def validate_sn_kind(kind: str) -> SNKind:
     """Return ``kind`` if it names an S/N ratio; raise ``UnknownNameError`` listing the valid kinds otherwise."""
     if kind not in _FUNCTIONS:
         raise UnknownNameError(f"unknown S/N kind {kind!r}; valid kinds: {', '.join(SN_KINDS)}")
-    return kind  # type: ignore[return-value]
+    return cast("SNKind", kind)  # one of the vocabulary's values, checked above
 
 
 def signal_to_noise(y: np.ndarray, kind: SNKind | str, axis: int = -1) -> np.ndarray:

@@ -28,6 +28,7 @@ from dataclasses import dataclass, field
 from typing import Literal
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from robotol.errors import KinematicsError
 
@@ -214,7 +215,7 @@ class Robot:
         frames = tuple(f"{frame}.{_kind_label(kind, kind in _ANGLE_KINDS)}" for frame in FRAMES for kind in FRAME_KINDS)
         return table + frames
 
-    def joints_from_degrees(self, values: np.ndarray) -> np.ndarray:
+    def joints_from_degrees(self, values: ArrayLike) -> np.ndarray:
         """Joint values (..., n) in radians / length unit from the ``joints_deg`` convention: revolute joints in
         degrees, prismatic ones already in the length unit. Returns a new float array."""
         joints = np.array(values, dtype=float)

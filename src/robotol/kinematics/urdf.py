@@ -13,6 +13,7 @@ converted to ``length_unit``.
 from __future__ import annotations
 
 import math
+import os
 import xml.etree.ElementTree as ElementTree
 from dataclasses import dataclass
 from pathlib import Path
@@ -279,7 +280,7 @@ def parse_urdf(text: bytes | str, *, origin: str) -> UrdfTree:
     return UrdfTree(name=root.get("name") or "urdf", links=tuple(links), joints=joints, origin=origin)
 
 
-def read_urdf(path: str | Path) -> UrdfTree:
+def read_urdf(path: str | os.PathLike[str]) -> UrdfTree:
     """Read and parse a URDF file (bounded size, no DTD, no external references)."""
     path = Path(path)
     shown = str(path) if str(path).isprintable() else repr(str(path))
@@ -387,7 +388,7 @@ def robot_from_urdf(
 
 
 def load_urdf(
-    path: str | Path,
+    path: str | os.PathLike[str],
     *,
     base_link: str | None = None,
     tip_link: str | None = None,
