@@ -115,8 +115,8 @@ def test_contributions_at_or_below_zero_are_not_printed_as_minus_zero():
 
 
 def test_tied_direct_sets_name_which_is_a_case_of_the_array():
+    from robotol.analysis.direct_tightening import TightenedSet
     from robotol.report.study_report import _where_tied
-    from robotol.study.tightening import TightenedSet
 
     def tightened(case):
         return TightenedSet(("a",), (0,), case, True, (70.0,), 70.0)

@@ -1,6 +1,7 @@
-"""The best way to tighten k factors: direct evaluation on an orthogonal inner array (the Puma example), the
-paper's procedure unchanged on a full factorial (the two-link study), greedy selection and the Monte Carlo
-fallback on a synthetic problem, and the JSON round trip."""
+"""The tightening search inside a study, with the pipeline's evaluation callback (built on robotol.evaluate):
+direct evaluation on an orthogonal inner array (the Puma example), the paper's procedure unchanged on a full
+factorial (the two-link study), and the JSON round trip. The search itself, on closed forms:
+tests/analysis/test_direct_tightening.py."""
 
 import itertools
 import tomllib
@@ -9,12 +10,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from robotol.analysis import best_tightening, percent_improvement
-from robotol.design.factors import ToleranceCases, tolerance_factor
+from robotol.analysis import best_tightening, percent_improvement, tight_and_loose_levels
+from robotol.design.factors import ToleranceCases
 from robotol.evaluate.analytic import analytic_estimate
 from robotol.evaluate.taguchi import taguchi_estimate
 from robotol.study import StudyConfig, load_results, load_study, run_study, save_results, study_from_config
-from robotol.study.tightening import direct_tightening, tight_and_loose_levels
 
 ROOT = Path(__file__).resolve().parents[2]
 PUMA = ROOT / "examples" / "puma560_workspace.toml"
@@ -143,69 +143,3 @@ def test_json_round_trip_keeps_the_tightening(puma, tmp_path):
     for first, second in zip(result.analyses, loaded.analyses, strict=True):
         assert first.tightening == second.tightening
         assert first.tightening_basis == second.tightening_basis
-
-
-# --- the algorithm on a synthetic problem: S/N = -10 log10(sum w_i t_i^2), so the best sets are known ----------
-
-WEIGHTS = np.array([5.0, 1.0, 3.0, 0.5, 2.0])
-FACTORS = tuple(tolerance_factor(f"a{index + 1}", [0.01, 0.02]) for index in range(len(WEIGHTS)))
-L8 = np.array([[(row >> bit) & 1 for bit in (2, 1, 0)] for row in range(8)])
-DESIGN = np.column_stack([L8[:, 0], L8[:, 1], L8[:, 2], L8[:, 0] ^ L8[:, 1], L8[:, 1] ^ L8[:, 2]])
-
-
-def _sn(levels: np.ndarray) -> np.ndarray:
-    tolerances = np.where(levels == 0, 0.01, 0.02)
-    return -10.0 * np.log10(tolerances**2 @ WEIGHTS)
-
-
-def _run(chooser="taguchi", limit=12, montecarlo_cost=None):
-    calls = []
-
-    def evaluate(estimator, levels):
-        calls.append((estimator, levels.shape[0]))
-        return _sn(levels), levels.shape[0]
-
-    design_sn = {name: _sn(DESIGN) for name in ("taguchi", "analytic")}
-    choices, basis = direct_tightening(
-        FACTORS,
-        DESIGN,
-        design_sn,
-        chooser=chooser,
-        estimators=("taguchi", "montecarlo", "analytic"),
-        evaluate=evaluate,
-        montecarlo_cost=montecarlo_cost,
-        predict=lambda rows: np.zeros(rows.shape[0]),
-        best_levels=np.zeros(len(FACTORS), dtype=int),
-        tie_tolerance=0.0,
-        exhaustive_limit=limit,
-    )
-    return choices, basis, calls
-
-
-def _by_weight(count):
-    return tuple(sorted(np.argsort(-WEIGHTS)[:count]))
-
-
-def test_exhaustive_finds_the_heaviest_factors():
-    choices, basis, _ = _run()
-    assert basis.method == "exhaustive"
-    for choice in choices:
-        tightened = tuple(int(name[1:]) - 1 for name in choice.factors[0])
-        assert tightened == _by_weight(choice.tightened_count)
-        assert choice.sn == pytest.approx(_sn(np.array([[0 if i in tightened else 1 for i in range(5)]]))[0])
-
-
-def test_greedy_beyond_the_limit_is_stated():
-    choices, basis, _ = _run(limit=2)
-    assert basis.method == "greedy" and "greedy forward selection" in basis.description
-    assert basis.ranked == sum(range(1, len(FACTORS) + 1))
-    sn = [choice.sn for choice in choices]
-    assert sn == sorted(sn)
-    assert tuple(int(name[1:]) - 1 for name in choices[1].factors[0]) == _by_weight(2)
-
-
-def test_costly_montecarlo_is_not_the_chooser():
-    _, basis, calls = _run(chooser="montecarlo", montecarlo_cost=10**9)
-    assert basis.chosen_by == "taguchi" and "Monte Carlo would cost too much" in basis.description
-    assert not any(estimator == "montecarlo" for estimator, _ in calls)
-    assert basis.reference.sn[basis.estimators.index("montecarlo")] is None

@@ -1,10 +1,17 @@
-"""robotol.analysis: what matters. Response tables, % improvement, the best factors to tighten, ANOVA with
-interactions, pooling and percent contribution, Lenth's method, prediction, and measured data (CSV)."""
+"""robotol.analysis: what matters. Response tables, % improvement, the best factors to tighten (read from the
+design, or searched through an evaluation callback), ANOVA with interactions, pooling and percent contribution,
+Lenth's method, prediction, and measured data (CSV)."""
 
 from robotol.analysis.anova import AUTO_POOLING_RULE as AUTO_POOLING_RULE
 from robotol.analysis.anova import AnovaResult as AnovaResult
 from robotol.analysis.anova import AnovaRow as AnovaRow
 from robotol.analysis.anova import anova as anova
+from robotol.analysis.direct_tightening import DirectTighteningChoice as DirectTighteningChoice
+from robotol.analysis.direct_tightening import SetEvaluation as SetEvaluation
+from robotol.analysis.direct_tightening import TightenedSet as TightenedSet
+from robotol.analysis.direct_tightening import TighteningBasis as TighteningBasis
+from robotol.analysis.direct_tightening import direct_tightening as direct_tightening
+from robotol.analysis.direct_tightening import tight_and_loose_levels as tight_and_loose_levels
 from robotol.analysis.improvement import Improvement as Improvement
 from robotol.analysis.improvement import loosest_case as loosest_case
 from robotol.analysis.improvement import percent_improvement as percent_improvement

@@ -15,6 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
+from robotol.analysis.direct_tightening import DirectTighteningChoice, TightenedSet, TighteningBasis
 from robotol.analysis.roundoff import ROUND_OFF, at_round_off
 from robotol.atomic import atomic_directory
 from robotol.report.design_text import alias_lines, design_findings, lenth_reason
@@ -52,7 +53,6 @@ from robotol.study.tables import (
     spec_table,
     tightening_table,
 )
-from robotol.study.tightening import DirectTighteningChoice, TightenedSet, TighteningBasis
 
 REPORT_FILES = ("results.json", "report.md", "report.html")
 FIGURE_DIRECTORY = "figures"

@@ -16,6 +16,7 @@ import numpy as np
 
 from robotol._version import __version__
 from robotol.analysis import anova, percent_improvement, predict, response_table
+from robotol.analysis.direct_tightening import direct_tightening
 from robotol.design.factors import ToleranceCases
 from robotol.design.inner import InnerDesign
 from robotol.errors import RobotolError
@@ -40,7 +41,6 @@ from robotol.study.result import (
 )
 from robotol.study.schema import StudyConfig
 from robotol.study.spec_result import SpecResult, spec_response
-from robotol.study.tightening import direct_tightening
 from robotol.study.workspace import workspace_summary
 from robotol.study.zero_error import guard_zero_error
 

@@ -25,6 +25,7 @@ from typing import Any
 import numpy as np
 
 from robotol.analysis import AnovaResult, Improvement, Prediction, ResponseTable
+from robotol.analysis.direct_tightening import DirectTighteningChoice, TighteningBasis
 from robotol.analysis.identifiability import Identifiability
 from robotol.atomic import write_text_atomic
 from robotol.design.assignment import Alias
@@ -33,7 +34,6 @@ from robotol.evaluate.montecarlo import BLOCK_SAMPLES
 from robotol.evaluate.sn import sn_from_mean_square
 from robotol.study.schema import StudyConfig
 from robotol.study.spec_result import SpecResult
-from robotol.study.tightening import DirectTighteningChoice, TighteningBasis
 from robotol.study.workspace import WorkspaceSummary
 
 RESULT_FORMAT = "robotol-study-result/1"

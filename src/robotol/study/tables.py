@@ -14,9 +14,9 @@ from typing import Any
 import numpy as np
 
 from robotol.analysis import percent_improvement
+from robotol.analysis.direct_tightening import TightenedSet
 from robotol.errors import RobotolError
 from robotol.study.result import StudyAnalysis, StudyResult
-from robotol.study.tightening import TightenedSet
 
 ColumnKind = str  # "text", "int", "bool", "db", "percent", "value", "statistic", "probability"
 

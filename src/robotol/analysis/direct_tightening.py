@@ -7,14 +7,19 @@ analysed estimator, aggregated over poses as the analysis is); sets within the t
 with it (the paper's "Case 5 or 9").
 
 Where the inner design holds every such set as a case (a full factorial), the sets are read from its cases: the
-paper's procedure, unchanged. An orthogonal array holds few of them (and perhaps no all-loose case), and picking
-among its runs is meaningless for a designer; but robotol can evaluate any tolerance set, so then it evaluates the
-sets directly. With F <= ``EXHAUSTIVE_LIMIT`` factors every one of the 2^F sets is ranked by the analytic estimator
-(first order, one Jacobian per pose for all of them) and the best few per k (``SHORTLIST``, and any within
-``SCREEN_MARGIN_DB`` of the best) are confirmed by the analysed estimator; with more factors a greedy forward
-selection (tighten one more factor at a time, chosen the same way) replaces the exhaustive ranking. Monte Carlo is
-evaluated at the reported sets only when that costs at most ``MONTECARLO_BUDGET`` kinematics evaluations. The
-:class:`TighteningBasis` states which method was used, in words, for the report.
+paper's procedure, unchanged (:func:`robotol.analysis.best_tightening` on the same cases). An orthogonal array
+holds few of them (and perhaps no all-loose case), and picking among its runs is meaningless for a designer; so
+then the sets are evaluated directly. With F <= ``EXHAUSTIVE_LIMIT`` factors every one of the 2^F sets is ranked
+by the analytic estimator (first order, one Jacobian per pose for all of them) and the best few per k
+(``SHORTLIST``, and any within ``SCREEN_MARGIN_DB`` of the best) are confirmed by the analysed estimator; with
+more factors a greedy forward selection (tighten one more factor at a time, chosen the same way) replaces the
+exhaustive ranking. Monte Carlo is evaluated at the reported sets only when that costs at most
+``MONTECARLO_BUDGET`` kinematics evaluations. The :class:`TighteningBasis` states which method was used, in
+words, for the report.
+
+The search never evaluates the robot itself: like the ``func`` of :func:`scipy.stats.sobol_indices`, the caller
+passes ``evaluate`` (a :data:`SetEvaluation`), which maps tolerance sets, as 0-based levels (m, F), to their S/N
+(m,) by a named estimator. The study pipeline builds it on :mod:`robotol.evaluate`; a test can pass a closed form.
 
 Public names: ``TightenedSet``, ``DirectTighteningChoice``, ``TighteningBasis``, ``SetEvaluation``,
 ``direct_tightening``, ``tight_and_loose_levels``, ``EXHAUSTIVE_LIMIT``, ``SHORTLIST``, ``SCREEN_MARGIN_DB``,
@@ -25,12 +30,16 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from robotol.analysis import TighteningChoice, percent_improvement
-from robotol.design.factors import ToleranceFactor
+from robotol.analysis.improvement import percent_improvement
+from robotol.analysis.tightening import TighteningChoice
 from robotol.errors import RobotolError
+
+if TYPE_CHECKING:
+    from robotol.design.factors import ToleranceFactor
 
 EXHAUSTIVE_LIMIT = 12
 """Up to this many factors every one of the 2^F tightened sets is ranked; beyond it, greedy forward selection."""
@@ -44,8 +53,11 @@ MONTECARLO_BUDGET = 2_000_000
 """Monte Carlo runs at directly evaluated sets only if that costs at most this many kinematics evaluations."""
 
 SetEvaluation = Callable[[str, np.ndarray], tuple[np.ndarray, int]]
-"""``evaluate(estimator, levels)``: the aggregated S/N (m,) of the sets at 0-based ``levels`` (m, F), and the
-kinematics evaluations it made."""
+"""``evaluate(estimator, levels) -> (sn, evaluations)``: the S/N (m,) of m tolerance sets by ``estimator``
+(``"taguchi"``, ``"montecarlo"`` or ``"analytic"``), aggregated over poses as the analysis is, and the number of
+kinematics evaluations that cost (reported in :attr:`TighteningBasis.evaluations`). Set i puts factor j at its
+candidate tolerance ``factors[j].tolerances[levels[i, j]]``; ``levels`` is an int array (m, F). Each set is asked
+for at most once per estimator."""
 
 _ORDER = ("taguchi", "montecarlo", "analytic")
 
