@@ -57,8 +57,16 @@ def test_the_pipeline_and_the_paper_reproduction_import_neither_scipy_stats_nor_
 
 def test_the_names_resolved_on_first_use_are_the_documented_ones():
     import robotol.paper
+    import robotol.report
     import robotol.study
 
-    for package in (robotol.study, robotol.paper):
+    for package in (robotol.study, robotol.report, robotol.paper):
         for name in package.__all__:
             assert getattr(package, name) is not None, f"{package.__name__}.{name}"
+
+
+def test_the_starter_text_needs_neither_the_report_machinery_nor_the_study_stage():
+    # What `robotol init` imports: the starter text and the robot it describes, not the document model, the
+    # figures or the study result (about a second of imports).
+    code = "import robotol.cli.init; from robotol.report import starter_study; starter_study('planar2')"
+    assert _loaded(code, ("robotol.study", "robotol.report.document", "robotol.report.figures", *HEAVY)) == []

@@ -22,7 +22,7 @@ from robotol.atomic import MARKER_NAME
 from robotol.cli import main
 from robotol.cli.init import STARTER_MARKER
 from robotol.kinematics import builtin_robot_names
-from robotol.study import starter_study
+from robotol.report.starter import starter_study
 
 ROBOT = """\
 name = "two-link"
@@ -110,7 +110,7 @@ def no_work(monkeypatch):
 
     monkeypatch.setattr("robotol.study.run_study", refuse)
     monkeypatch.setattr("robotol.paper.reproduce.reproduce_paper", refuse)
-    monkeypatch.setattr("robotol.study.starter_study", refuse)
+    monkeypatch.setattr("robotol.report.starter.starter_study", refuse)
 
 
 def _as_unprivileged_user(monkeypatch) -> None:

@@ -10,9 +10,9 @@ import numpy as np
 import pytest
 
 from robotol.kinematics.jacobian import parameter_jacobian
+from robotol.report.starter import starter_study
 from robotol.report.study_report import findings
 from robotol.study import StudyConfig, load_study, run_study, study_from_config
-from robotol.study.starter import starter_study
 from robotol.study.zero_error import ZERO_ERROR_WARNING
 
 ROOT = Path(__file__).resolve().parents[2]

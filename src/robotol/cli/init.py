@@ -68,8 +68,7 @@ def _study_path(out: str, robot: str, *, force: bool) -> Path:
 def init_command(arguments: argparse.Namespace) -> int:
     """Write the starter file; refuse to overwrite unless ``--force`` (and then only a file ``init`` wrote)."""
     from robotol.kinematics.robot_file import is_urdf_path
-    from robotol.study import starter_study
-    from robotol.study.starter import report_directory_name, starter_urdf_study
+    from robotol.report.starter import report_directory_name, starter_study, starter_urdf_study
 
     target = _study_path(arguments.out, arguments.robot, force=arguments.force)
     if is_urdf_path(arguments.robot):

@@ -15,49 +15,48 @@ csv_text, markdown_table, html_table, format_cell, csv_cell, format_number
     Tables and number formatting.
 TerminalProgress, LineProgress, progress_for
     Progress on stderr: a bar on a terminal, else a line per chunk of work (at most every 5 s).
+starter_study(robot_name) -> str, starter_urdf_study(urdf, *, reference), report_directory_name(file_name)
+    The commented starter study file ``robotol init`` writes, and the report directory it suggests.
 """
 
-from robotol.report.document import (
-    Block,
-    Bullets,
-    Document,
-    FigureBlock,
-    Heading,
-    Paragraph,
-    TableBlock,
-    render_html,
-    render_markdown,
-)
-from robotol.report.figures import Figure, new_figure, png_bytes, study_figures
-from robotol.report.format import csv_cell, format_cell, format_number
-from robotol.report.progress import LineProgress, TerminalProgress, progress_for
-from robotol.report.study_report import findings, study_document, write_study_report
-from robotol.report.tables import csv_text, html_table, markdown_table
+from __future__ import annotations
 
-__all__ = [
-    "Block",
-    "Bullets",
-    "Document",
-    "Figure",
-    "FigureBlock",
-    "Heading",
-    "LineProgress",
-    "Paragraph",
-    "TableBlock",
-    "TerminalProgress",
-    "csv_cell",
-    "csv_text",
-    "findings",
-    "format_cell",
-    "format_number",
-    "html_table",
-    "markdown_table",
-    "new_figure",
-    "png_bytes",
-    "progress_for",
-    "render_html",
-    "render_markdown",
-    "study_document",
-    "study_figures",
-    "write_study_report",
-]
+from robotol._lazy import lazy_attributes
+
+# Names are resolved on first use (as in ``robotol.study``): ``robotol init`` needs the starter text, not the
+# document model, the figures and the study result they import (about a second).
+_PUBLIC = {
+    "Block": "robotol.report.document",
+    "Bullets": "robotol.report.document",
+    "Document": "robotol.report.document",
+    "FigureBlock": "robotol.report.document",
+    "Heading": "robotol.report.document",
+    "Paragraph": "robotol.report.document",
+    "TableBlock": "robotol.report.document",
+    "render_html": "robotol.report.document",
+    "render_markdown": "robotol.report.document",
+    "Figure": "robotol.report.figures",
+    "new_figure": "robotol.report.figures",
+    "png_bytes": "robotol.report.figures",
+    "study_figures": "robotol.report.figures",
+    "csv_cell": "robotol.report.format",
+    "format_cell": "robotol.report.format",
+    "format_number": "robotol.report.format",
+    "LineProgress": "robotol.report.progress",
+    "TerminalProgress": "robotol.report.progress",
+    "progress_for": "robotol.report.progress",
+    "report_directory_name": "robotol.report.starter",
+    "starter_study": "robotol.report.starter",
+    "starter_urdf_study": "robotol.report.starter",
+    "findings": "robotol.report.study_report",
+    "study_document": "robotol.report.study_report",
+    "write_study_report": "robotol.report.study_report",
+    "csv_text": "robotol.report.tables",
+    "html_table": "robotol.report.tables",
+    "markdown_table": "robotol.report.tables",
+}
+
+__all__ = sorted(_PUBLIC)
+
+
+__getattr__, __dir__ = lazy_attributes(globals(), _PUBLIC)

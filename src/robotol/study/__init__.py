@@ -17,8 +17,6 @@ save_results(result, path), load_results(path)
     JSON round trip.
 result_tables(result) -> tuple[ResultTable, ...]
     The result as tables of raw values with units in the headers.
-starter_study(robot_name) -> str
-    The commented starter file ``robotol init`` writes.
 """
 
 from __future__ import annotations
@@ -49,7 +47,6 @@ _PUBLIC = {
     "save_results": "robotol.study.result",
     "SCHEMA_VERSION": "robotol.study.schema",
     "StudyConfig": "robotol.study.schema",
-    "starter_study": "robotol.study.starter",
     "Column": "robotol.study.tables",
     "ResultTable": "robotol.study.tables",
     "result_tables": "robotol.study.tables",
