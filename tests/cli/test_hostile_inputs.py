@@ -31,27 +31,11 @@ from robotol.errors import (
 )
 from robotol.evaluate.sn import signal_to_noise
 from robotol.kinematics import forward_kinematics, inverse_kinematics, load_robot, robot_from_mapping
+from study_samples import ORTHOGONAL_STUDY, TWO_FACTOR_STUDY
 
 BIG_INTEGER = "1" + "0" * 400  # a valid TOML integer for tomllib, beyond the float range
 
-STUDY = """\
-schema_version = 1
-[study]
-name = "hostile"
-[robot]
-builtin = "planar2"
-[[poses]]
-name = "home"
-joints_deg = [0.0, 0.0]
-[[factors]]
-parameter = "a1"
-tolerances = [0.015, 0.03]
-[[factors]]
-parameter = "theta1"
-tolerances_deg = [0.15, 0.3]
-[estimators.taguchi]
-[estimators.analytic]
-"""
+STUDY = TWO_FACTOR_STUDY + "[estimators.analytic]\n"
 
 OPTIMIZE = """
 [optimize]
@@ -351,7 +335,7 @@ STUDY_EDITS = {
     "zero tolerance": (("tolerances = [0.015, 0.03]", "tolerances = [0.0, 0.03]"), "must be > 0"),
     "string tolerance": (("tolerances = [0.015, 0.03]", 'tolerances = ["0.015", 0.03]'), "expected a number"),
     "huge integer tolerance": (("tolerances = [0.015, 0.03]", f"tolerances = [0.015, {BIG_INTEGER}]"), "integer"),
-    "duplicate key": (('name = "hostile"', 'name = "hostile"\nname = "again"'), "malformed TOML"),
+    "duplicate key": (('name = "two-factor"', 'name = "two-factor"\nname = "again"'), "malformed TOML"),
     "more factors than columns": (
         (
             "[estimators.taguchi]",
@@ -954,32 +938,7 @@ def test_arrays_choose_names_its_flag_when_the_search_limit_is_hit(work, capsys)
 
 # --- study, optimize and analysis defects: tracebacks, overflow, unconverged solver, wrong defaults -----------------
 
-ORTHOGONAL_INNER = """\
-schema_version = 1
-[study]
-name = "orthogonal"
-[robot]
-builtin = "planar2"
-[[poses]]
-name = "bent"
-joints_deg = [20.0, 45.0]
-[[factors]]
-parameter = "a1"
-tolerances = [0.015, 0.03]
-[[factors]]
-parameter = "a2"
-tolerances = [0.015, 0.03]
-[[factors]]
-parameter = "theta1"
-tolerances_deg = [0.15, 0.3]
-[[factors]]
-parameter = "theta2"
-tolerances_deg = [0.15, 0.3]
-[design.inner]
-array = "L8"
-[analysis]
-reference_case = 8
-"""
+ORTHOGONAL_INNER = ORTHOGONAL_STUDY + "[analysis]\nreference_case = 8\n"
 
 
 @pytest.mark.parametrize(

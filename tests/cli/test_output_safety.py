@@ -23,6 +23,7 @@ from robotol.cli import main
 from robotol.cli.init import STARTER_MARKER
 from robotol.kinematics import builtin_robot_names
 from robotol.report.starter import starter_study
+from study_samples import TWO_FACTOR_STUDY
 
 ROBOT = """\
 name = "two-link"
@@ -40,25 +41,11 @@ a = 8.0
 alpha_deg = 0.0
 """
 
-STUDY = """\
-schema_version = 1
-[study]
-name = "safety"
-[robot]
-{robot}
-[[poses]]
-name = "home"
-joints_deg = [0.0, 0.0]
-[[factors]]
-parameter = "a1"
-tolerances = [0.015, 0.03]
-[[factors]]
-parameter = "theta1"
-tolerances_deg = [0.15, 0.3]
-[estimators.taguchi]
-"""
 
-BUILTIN_STUDY = STUDY.format(robot='builtin = "planar2"')
+def _study_with_robot_file(reference: str) -> str:
+    assert 'builtin = "planar2"' in TWO_FACTOR_STUDY
+    return TWO_FACTOR_STUDY.replace('builtin = "planar2"', f'file = "{reference}"')
+
 
 OUT_COMMANDS = ("run", "paper", "init")
 IS_ROOT = os.geteuid() == 0
@@ -108,8 +95,10 @@ def no_work(monkeypatch):
     def refuse(*arguments, **keywords):
         raise AssertionError("the work started before the output path was checked")
 
-    monkeypatch.setattr("robotol.study.run_study", refuse)
+    # The paper's module first: imported while run_study is replaced, it would keep the replacement for good (it
+    # binds run_study at import), and a later test of this file running the paper would see it.
     monkeypatch.setattr("robotol.paper.reproduce.reproduce_paper", refuse)
+    monkeypatch.setattr("robotol.study.run_study", refuse)
     monkeypatch.setattr("robotol.report.starter.starter_study", refuse)
 
 
@@ -139,7 +128,7 @@ def work(tmp_path, monkeypatch):
     """The current directory: a study, a user's file, symbolic links (a loop, a dangling one, one to a directory),
     a directory nobody may search, and an empty directory."""
     monkeypatch.chdir(tmp_path)
-    (tmp_path / "study.toml").write_text(BUILTIN_STUDY, encoding="utf-8")
+    (tmp_path / "study.toml").write_text(TWO_FACTOR_STUDY, encoding="utf-8")
     (tmp_path / "precious.txt").write_text("the user's data", encoding="utf-8")
     (tmp_path / "empty").mkdir()
     (tmp_path / "link").symlink_to("empty")
@@ -254,7 +243,7 @@ def test_run_force_refuses_a_directory_holding_the_robot_file(tmp_path, monkeypa
     if layout == "through a symbolic link":
         (tmp_path / "linked").symlink_to("arms")
         reference = "linked/my_arm.toml"
-    (tmp_path / "study.toml").write_text(STUDY.format(robot=f'file = "{reference}"'), encoding="utf-8")
+    (tmp_path / "study.toml").write_text(_study_with_robot_file(reference), encoding="utf-8")
     before = _snapshot(tmp_path)
     _one_line_error(capsys, ["run", "study.toml", "--out", "arms", "--force"], "holds the robot file")
     assert _snapshot(tmp_path) == before
@@ -284,7 +273,7 @@ def test_init_refuses_to_overwrite_the_robot_file_it_reads(tmp_path, monkeypatch
 def test_force_refuses_an_old_directory_that_cannot_be_removed_whole(tmp_path, monkeypatch, capsys, no_work, command):
     # A read-only subdirectory used to leave a hidden .NAME.XXXX.old directory behind, without a word.
     monkeypatch.chdir(tmp_path)
-    (tmp_path / "study.toml").write_text(BUILTIN_STUDY, encoding="utf-8")
+    (tmp_path / "study.toml").write_text(TWO_FACTOR_STUDY, encoding="utf-8")
     _robotol_directory(tmp_path / "out")
     frozen = tmp_path / "out" / "figures"
     frozen.mkdir()
@@ -414,7 +403,7 @@ sys.exit(main(sys.argv[2:]))
 @pytest.mark.parametrize("name", ["SIGTERM", "SIGHUP", "SIGINT"])
 @pytest.mark.parametrize("command", OUT_COMMANDS)
 def test_a_signal_during_the_write_leaves_nothing(tmp_path, name, command):
-    (tmp_path / "study.toml").write_text(BUILTIN_STUDY, encoding="utf-8")
+    (tmp_path / "study.toml").write_text(TWO_FACTOR_STUDY, encoding="utf-8")
     (tmp_path / "send_signal.py").write_text(SIGNAL_SCRIPT, encoding="utf-8")
     out = "new.toml" if command == "init" else "out"
     before = _snapshot(tmp_path)
@@ -434,7 +423,7 @@ def test_a_signal_during_the_write_leaves_nothing(tmp_path, name, command):
 
 
 def test_a_signal_keeps_the_old_report_of_force(tmp_path):
-    (tmp_path / "study.toml").write_text(BUILTIN_STUDY, encoding="utf-8")
+    (tmp_path / "study.toml").write_text(TWO_FACTOR_STUDY, encoding="utf-8")
     (tmp_path / "send_signal.py").write_text(SIGNAL_SCRIPT, encoding="utf-8")
     _robotol_directory(tmp_path / "out")
     before = _snapshot(tmp_path)

@@ -6,25 +6,9 @@ from robotol.errors import StudyFileError
 from robotol.report import findings, study_document
 from robotol.report.document import render_markdown
 from robotol.study import result_tables, run_study, study_from_text
+from study_samples import TWO_FACTOR_STUDY
 
-STUDY = """\
-schema_version = 1
-[study]
-name = "improvement-measure"
-[robot]
-builtin = "planar2"
-[[poses]]
-joints_deg = [0.0, 30.0]
-[[factors]]
-parameter = "a1"
-tolerances = [0.015, 0.03]
-[[factors]]
-parameter = "theta1"
-tolerances_deg = [0.15, 0.3]
-[estimators.taguchi]
-[analysis]
-{improvement}
-"""
+STUDY = TWO_FACTOR_STUDY + "[analysis]\n{improvement}\n"
 
 
 def _result(improvement_line: str):

@@ -22,6 +22,7 @@ from robotol.report import (
 )
 from robotol.report.figures import study_figures
 from robotol.study import Column, ResultTable, run_study, study_from_text
+from study_samples import TWO_FACTOR_STUDY
 
 TABLE = ResultTable(
     "demo",
@@ -31,26 +32,7 @@ TABLE = ResultTable(
     note="a note",
 )
 
-STUDY = """\
-schema_version = 1
-[study]
-name = "report"
-[robot]
-builtin = "planar2"
-[[poses]]
-joints_deg = [0.0, 0.0]
-[[factors]]
-parameter = "a1"
-tolerances = [0.015, 0.03]
-[[factors]]
-parameter = "theta1"
-tolerances_deg = [0.15, 0.3]
-[[factors]]
-parameter = "theta2"
-tolerances_deg = [0.15, 0.3]
-[estimators.taguchi]
-[estimators.analytic]
-"""
+STUDY = TWO_FACTOR_STUDY + '[[factors]]\nparameter = "theta2"\ntolerances_deg = [0.15, 0.3]\n[estimators.analytic]\n'
 
 
 def test_format_rounds_only_for_people():

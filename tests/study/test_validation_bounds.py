@@ -8,24 +8,9 @@ import pytest
 from robotol.errors import StudyFileError
 from robotol.study import load_study, study_from_text
 from robotol.study.resolve import resolve_study
+from study_samples import TWO_FACTOR_STUDY
 
-BASE = """\
-schema_version = 1
-[study]
-name = "bounds"
-[robot]
-builtin = "planar2"
-[[poses]]
-name = "home"
-joints_deg = [0.0, 30.0]
-[[factors]]
-parameter = "a1"
-tolerances = [0.015, 0.03]
-[[factors]]
-parameter = "theta1"
-tolerances_deg = [0.15, 0.3]
-[estimators.taguchi]
-"""
+BASE = TWO_FACTOR_STUDY
 
 INLINE = """\
 schema_version = 1
@@ -161,7 +146,7 @@ def test_robot_file_lengths_are_bounded(tmp_path):
         '[[links]]\njoint = "revolute"\nd = 5e200\na = 1.0\nalpha_deg = 0.0\n',
         encoding="utf-8",
     )
-    text = BASE.replace('builtin = "planar2"', 'file = "arm.toml"').replace("[0.0, 30.0]", "[0.0]")
+    text = BASE.replace('builtin = "planar2"', 'file = "arm.toml"').replace("[0.0, 0.0]", "[0.0]")
     text = text.replace('[[factors]]\nparameter = "theta1"\ntolerances_deg = [0.15, 0.3]\n', "")
     message = _error(text, tmp_path)
     assert "robot.file: " in message, message
