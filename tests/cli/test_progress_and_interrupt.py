@@ -11,26 +11,13 @@ import robotol.study as study_package
 from robotol.cli import main
 from robotol.report import study_report
 from robotol.report.progress import LineProgress, TerminalProgress, progress_for
+from study_samples import TWO_FACTOR_STUDY
 
-STUDY = """\
-schema_version = 1
-[study]
-name = "small"
-[robot]
-builtin = "planar2"
-[[poses]]
-joints_deg = [20.0, 45.0]
-[[factors]]
-parameter = "a1"
-tolerances = [0.015, 0.03]
-[[factors]]
-parameter = "theta2"
-tolerances_deg = [0.15, 0.3]
-[estimators.montecarlo]
-samples = 9000
-[run]
-memory_mib = 1
-"""
+# Monte Carlo alone, under a memory budget small enough to cut its 9000 samples into several chunks.
+assert "[estimators.taguchi]\n" in TWO_FACTOR_STUDY
+STUDY = TWO_FACTOR_STUDY.replace(
+    "[estimators.taguchi]\n", "[estimators.montecarlo]\nsamples = 9000\n[run]\nmemory_mib = 1\n"
+)
 
 
 @pytest.fixture

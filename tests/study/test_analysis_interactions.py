@@ -7,34 +7,9 @@ import pytest
 
 from robotol.errors import StudyFileError
 from robotol.study import load_study, study_from_text
+from study_samples import ORTHOGONAL_STUDY
 
-BASE = """\
-schema_version = 1
-[study]
-name = "alias"
-[robot]
-builtin = "planar2"
-[[poses]]
-joints_deg = [0.0, 30.0]
-[[factors]]
-parameter = "a1"
-tolerances = [0.015, 0.03]
-[[factors]]
-parameter = "a2"
-tolerances = [0.015, 0.03]
-[[factors]]
-parameter = "theta1"
-tolerances_deg = [0.15, 0.3]
-[[factors]]
-parameter = "theta2"
-tolerances_deg = [0.15, 0.3]
-[design.inner]
-array = "L8"
-{design}
-[estimators.taguchi]
-[analysis]
-{analysis}
-"""
+BASE = ORTHOGONAL_STUDY + "{design}\n[estimators.taguchi]\n[analysis]\n{analysis}\n"
 
 
 def _load(design: str, analysis: str):
@@ -48,7 +23,9 @@ def test_analysis_interaction_aliased_by_the_design_is_refused_at_its_key():
     with pytest.raises(StudyFileError) as raised:
         _load("columns = [1, 2, 3, 4]", 'interactions = [["a1", "a2"]]')
     message = str(raised.value)
-    assert message.startswith('alias.toml:25: analysis.interactions[1]: got ["a1", "a2"]; ')
+    text = BASE.format(design="columns = [1, 2, 3, 4]", analysis='interactions = [["a1", "a2"]]')
+    line = text.splitlines().index('interactions = [["a1", "a2"]]') + 1
+    assert message.startswith(f'alias.toml:{line}: analysis.interactions[1]: got ["a1", "a2"]; ')
     assert "terms theta1 and a1xa2 are aliased" in message
     assert "list it in design.inner.interactions" in message
     assert "\n" not in message

@@ -12,6 +12,7 @@ import pytest
 
 from robotol.cli import main
 from robotol.study import StudyConfig, run_study
+from study_samples import ORTHOGONAL_STUDY
 
 ESTIMATORS = ("taguchi", "montecarlo", "analytic")
 SUBSETS = [subset for size in (1, 2, 3) for subset in itertools.combinations(ESTIMATORS, size)]
@@ -25,29 +26,10 @@ DESIGNS = {"full-factorial": 16, "L8": 8}
 
 def _study(subset: tuple[str, ...], inner: str) -> str:
     estimators = "".join(SECTIONS[name] for name in subset)
-    return f"""\
-schema_version = 1
-[study]
-name = "subset"
-[robot]
-builtin = "planar2"
-[[poses]]
-name = "bent"
-joints_deg = [20.0, 45.0]
-[[factors]]
-parameter = "a1"
-tolerances = [0.015, 0.03]
-[[factors]]
-parameter = "a2"
-tolerances = [0.015, 0.03]
-[[factors]]
-parameter = "theta1"
-tolerances_deg = [0.15, 0.3]
-[[factors]]
-parameter = "theta2"
-tolerances_deg = [0.15, 0.3]
-[design.inner]
-array = "{inner}"
+    assert 'array = "L8"' in ORTHOGONAL_STUDY
+    return (
+        ORTHOGONAL_STUDY.replace('array = "L8"', f'array = "{inner}"')
+        + f"""\
 [responses]
 measure = "position"
 {estimators}
@@ -55,6 +37,7 @@ measure = "position"
 estimator = "{subset[0]}"
 reference_case = {DESIGNS[inner]}
 """
+    )
 
 
 @pytest.mark.parametrize("inner", list(DESIGNS))
