@@ -3,7 +3,11 @@ the sum by w_j (loose_j^2 - tight_j^2) whatever else is tightened, and the best 
 such reductions. The search sees the model only through its evaluation callback, as the study pipeline's estimators.
 """
 
+import contextlib
+import io
 import itertools
+import re
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -282,3 +286,13 @@ def test_the_additive_model_is_reported_and_may_be_missing():
 
     choices, basis = _search(factors, ClosedForm(factors, WEIGHTS), DESIGN, predict=unavailable)
     assert np.isnan(basis.reference.predicted_sn) and all(np.isnan(choice.sets[0].predicted_sn) for choice in choices)
+
+
+def test_the_documented_example_prints_what_the_docs_show():
+    text = (Path(__file__).resolve().parents[2] / "docs" / "analysis.md").read_text(encoding="utf-8")
+    section = text[text.index("## The direct tightening search") :]
+    code, output = re.search(r"```python\n(.*?)```\noutput:\n```\n(.*?)```", section, re.S).groups()
+    printed = io.StringIO()
+    with contextlib.redirect_stdout(printed):
+        exec(compile(code, "docs/analysis.md", "exec"), {})
+    assert printed.getvalue() == output
