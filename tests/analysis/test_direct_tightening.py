@@ -257,7 +257,7 @@ def test_more_than_two_levels_tighten_to_the_smallest_and_loosen_to_the_largest(
     assert tight.tolist() == [1, 0, 1] and loose.tolist() == [2, 1, 0]
     weights = np.array([1.0, 3.0, 1000.0])
     model = ClosedForm(factors, weights)
-    design = full_factorial([3, 2, 3]).table[::3]
+    design = full_factorial([3, 2, 3]).table[::4]
     choices, basis = _search(factors, model, design)
     assert basis.method == "exhaustive"
     assert basis.reference.levels == (2, 1, 0)
@@ -296,3 +296,45 @@ def test_the_documented_example_prints_what_the_docs_show():
     with contextlib.redirect_stdout(printed):
         exec(compile(code, "docs/analysis.md", "exec"), {})
     assert printed.getvalue() == output
+
+
+@pytest.mark.parametrize(
+    ("change", "fragment"),
+    [
+        ({"design_levels": DESIGN[:, :4]}, "expected one column per factor, 5"),
+        ({"design_levels": np.where(DESIGN == 1, 2, 0)}, "levels [0, 2] used"),
+        (
+            {"design_levels": np.column_stack([DESIGN[:, :4], DESIGN[:, 4] + DESIGN[:, 0]])},
+            "'a5' has 2 candidate tolerances",
+        ),
+        ({"design_sn": {"taguchi": np.zeros(7)}}, "taguchi S/N of shape (7,): expected one value per case (8,)"),
+        ({"chooser": "bootstrap"}, "estimator 'bootstrap': expected one of taguchi, montecarlo, analytic"),
+        ({"estimators": ("taguchi", "exact")}, "estimator 'exact'"),
+        ({"best_levels": np.zeros(4, dtype=int)}, "best levels [0, 0, 0, 0]: expected one 0-based level per factor"),
+        ({"best_levels": np.full(5, 2)}, "best levels [2, 2, 2, 2, 2]"),
+        ({"tie_tolerance": -0.1}, "tie tolerance -0.1: expected a non-negative number of dB"),
+        ({"tie_tolerance": float("nan")}, "tie tolerance nan"),
+    ],
+)
+def test_bad_inputs_are_one_line_design_errors(change, fragment):
+    model = ClosedForm(FACTORS, WEIGHTS)
+    arguments = {
+        "design_levels": DESIGN,
+        "design_sn": {"taguchi": model.sn(DESIGN)},
+        "chooser": "taguchi",
+        "estimators": ("taguchi",),
+        "best_levels": np.zeros(len(FACTORS), dtype=int),
+        "tie_tolerance": 0.0,
+    } | change
+    with pytest.raises(DesignError) as raised:
+        direct_tightening(
+            FACTORS,
+            arguments.pop("design_levels"),
+            arguments.pop("design_sn"),
+            evaluate=model,
+            montecarlo_cost=None,
+            predict=lambda rows: np.zeros(rows.shape[0]),
+            **arguments,
+        )
+    assert fragment in str(raised.value) and "\n" not in str(raised.value)
+    assert model.asked == []

@@ -34,9 +34,10 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from robotol.analysis._design import level_table_array
 from robotol.analysis.improvement import percent_improvement
 from robotol.analysis.tightening import TighteningChoice
-from robotol.errors import RobotolError
+from robotol.errors import DesignError, RobotolError
 
 if TYPE_CHECKING:
     from robotol.design.factors import ToleranceFactor
@@ -218,7 +219,7 @@ def direct_tightening(
     """
     names = tuple(factor.name for factor in factors)
     count = len(names)
-    levels = np.asarray(design_levels, dtype=int)
+    levels = _checked_inputs(factors, design_levels, design_sn, chooser, estimators, best_levels, tie_tolerance)
     tight, loose = tight_and_loose_levels(factors)
     case_of: dict[tuple[int, ...], int] = {}
     for index, row in enumerate(levels):
@@ -361,6 +362,43 @@ def direct_tightening(
         evaluations=int(values.evaluations),
     )
     return tuple(choices), basis
+
+
+def _checked_inputs(
+    factors: Sequence[ToleranceFactor],
+    design_levels: np.ndarray,
+    design_sn: Mapping[str, np.ndarray],
+    chooser: str,
+    estimators: Sequence[str],
+    best_levels: np.ndarray,
+    tie_tolerance: float,
+) -> np.ndarray:
+    """The design's level table, checked against the factors; every other input checked for shape and name."""
+    levels = level_table_array(design_levels)
+    count = len(factors)
+    if levels.shape[1] != count:
+        raise DesignError(f"design levels of shape {levels.shape}: expected one column per factor, {count}")
+    level_counts = np.array([len(factor.tolerances) for factor in factors])
+    if np.any(levels.max(axis=0) >= level_counts):
+        column = int(np.flatnonzero(levels.max(axis=0) >= level_counts)[0])
+        raise DesignError(
+            f"design levels: factor {factors[column].name!r} has {level_counts[column]} candidate tolerances, "
+            f"level {int(levels[:, column].max())} found (levels are 0-based)"
+        )
+    for name in (chooser, *estimators, *design_sn):
+        if name not in _ORDER:
+            raise DesignError(f"estimator {name!r}: expected one of {', '.join(_ORDER)}")
+    for name, values in design_sn.items():
+        if np.shape(values) != (levels.shape[0],):
+            raise DesignError(
+                f"{name} S/N of shape {np.shape(values)}: expected one value per case ({levels.shape[0]},)"
+            )
+    best = np.asarray(best_levels)
+    if best.shape != (count,) or np.any(best < 0) or np.any(best >= level_counts):
+        raise DesignError(f"best levels {best.tolist()}: expected one 0-based level per factor ({count})")
+    if not tie_tolerance >= 0:
+        raise DesignError(f"tie tolerance {tie_tolerance}: expected a non-negative number of dB")
+    return levels
 
 
 def _describe(
