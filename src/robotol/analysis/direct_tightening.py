@@ -7,14 +7,19 @@ analysed estimator, aggregated over poses as the analysis is); sets within the t
 with it (the paper's "Case 5 or 9").
 
 Where the inner design holds every such set as a case (a full factorial), the sets are read from its cases: the
-paper's procedure, unchanged. An orthogonal array holds few of them (and perhaps no all-loose case), and picking
-among its runs is meaningless for a designer; but robotol can evaluate any tolerance set, so then it evaluates the
-sets directly. With F <= ``EXHAUSTIVE_LIMIT`` factors every one of the 2^F sets is ranked by the analytic estimator
-(first order, one Jacobian per pose for all of them) and the best few per k (``SHORTLIST``, and any within
-``SCREEN_MARGIN_DB`` of the best) are confirmed by the analysed estimator; with more factors a greedy forward
-selection (tighten one more factor at a time, chosen the same way) replaces the exhaustive ranking. Monte Carlo is
-evaluated at the reported sets only when that costs at most ``MONTECARLO_BUDGET`` kinematics evaluations. The
-:class:`TighteningBasis` states which method was used, in words, for the report.
+paper's procedure, unchanged (:func:`robotol.analysis.best_tightening` on the same cases). An orthogonal array
+holds few of them (and perhaps no all-loose case), and picking among its runs is meaningless for a designer; so
+then the sets are evaluated directly. With F <= ``EXHAUSTIVE_LIMIT`` factors every one of the 2^F sets is ranked
+by the analytic estimator (first order, one Jacobian per pose for all of them) and the best few per k
+(``SHORTLIST``, and any within ``SCREEN_MARGIN_DB`` of the best) are confirmed by the analysed estimator; with
+more factors a greedy forward selection (tighten one more factor at a time, chosen the same way) replaces the
+exhaustive ranking. Monte Carlo is evaluated at the reported sets only when that costs at most
+``MONTECARLO_BUDGET`` kinematics evaluations. The :class:`TighteningBasis` states which method was used, in
+words, for the report.
+
+The search never evaluates the robot itself: like the ``func`` of :func:`scipy.stats.sobol_indices`, the caller
+passes ``evaluate`` (a :data:`SetEvaluation`), which maps tolerance sets, as 0-based levels (m, F), to their S/N
+(m,) by a named estimator. The study pipeline builds it on :mod:`robotol.evaluate`; a test can pass a closed form.
 
 Public names: ``TightenedSet``, ``DirectTighteningChoice``, ``TighteningBasis``, ``SetEvaluation``,
 ``direct_tightening``, ``tight_and_loose_levels``, ``EXHAUSTIVE_LIMIT``, ``SHORTLIST``, ``SCREEN_MARGIN_DB``,
@@ -25,12 +30,17 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from robotol.analysis import TighteningChoice, percent_improvement
-from robotol.design.factors import ToleranceFactor
-from robotol.errors import RobotolError
+from robotol.analysis._design import level_table_array
+from robotol.analysis.improvement import percent_improvement
+from robotol.analysis.tightening import TighteningChoice
+from robotol.errors import DesignError, RobotolError
+
+if TYPE_CHECKING:
+    from robotol.design.factors import ToleranceFactor
 
 EXHAUSTIVE_LIMIT = 12
 """Up to this many factors every one of the 2^F tightened sets is ranked; beyond it, greedy forward selection."""
@@ -44,8 +54,11 @@ MONTECARLO_BUDGET = 2_000_000
 """Monte Carlo runs at directly evaluated sets only if that costs at most this many kinematics evaluations."""
 
 SetEvaluation = Callable[[str, np.ndarray], tuple[np.ndarray, int]]
-"""``evaluate(estimator, levels)``: the aggregated S/N (m,) of the sets at 0-based ``levels`` (m, F), and the
-kinematics evaluations it made."""
+"""``evaluate(estimator, levels) -> (sn, evaluations)``: the S/N (m,) of m tolerance sets by ``estimator``
+(``"taguchi"``, ``"montecarlo"`` or ``"analytic"``), aggregated over poses as the analysis is, and the number of
+kinematics evaluations that cost (reported in :attr:`TighteningBasis.evaluations`). Set i puts factor j at its
+candidate tolerance ``factors[j].tolerances[levels[i, j]]``; ``levels`` is an int array (m, F). Each set is asked
+for at most once per estimator."""
 
 _ORDER = ("taguchi", "montecarlo", "analytic")
 
@@ -206,7 +219,7 @@ def direct_tightening(
     """
     names = tuple(factor.name for factor in factors)
     count = len(names)
-    levels = np.asarray(design_levels, dtype=int)
+    levels = _checked_inputs(factors, design_levels, design_sn, chooser, estimators, best_levels, tie_tolerance)
     tight, loose = tight_and_loose_levels(factors)
     case_of: dict[tuple[int, ...], int] = {}
     for index, row in enumerate(levels):
@@ -349,6 +362,43 @@ def direct_tightening(
         evaluations=int(values.evaluations),
     )
     return tuple(choices), basis
+
+
+def _checked_inputs(
+    factors: Sequence[ToleranceFactor],
+    design_levels: np.ndarray,
+    design_sn: Mapping[str, np.ndarray],
+    chooser: str,
+    estimators: Sequence[str],
+    best_levels: np.ndarray,
+    tie_tolerance: float,
+) -> np.ndarray:
+    """The design's level table, checked against the factors; every other input checked for shape and name."""
+    levels = level_table_array(design_levels)
+    count = len(factors)
+    if levels.shape[1] != count:
+        raise DesignError(f"design levels of shape {levels.shape}: expected one column per factor, {count}")
+    level_counts = np.array([len(factor.tolerances) for factor in factors])
+    if np.any(levels.max(axis=0) >= level_counts):
+        column = int(np.flatnonzero(levels.max(axis=0) >= level_counts)[0])
+        raise DesignError(
+            f"design levels: factor {factors[column].name!r} has {level_counts[column]} candidate tolerances, "
+            f"level {int(levels[:, column].max())} found (levels are 0-based)"
+        )
+    for name in (chooser, *estimators, *design_sn):
+        if name not in _ORDER:
+            raise DesignError(f"estimator {name!r}: expected one of {', '.join(_ORDER)}")
+    for name, values in design_sn.items():
+        if np.shape(values) != (levels.shape[0],):
+            raise DesignError(
+                f"{name} S/N of shape {np.shape(values)}: expected one value per case ({levels.shape[0]},)"
+            )
+    best = np.asarray(best_levels)
+    if best.shape != (count,) or np.any(best < 0) or np.any(best >= level_counts):
+        raise DesignError(f"best levels {best.tolist()}: expected one 0-based level per factor ({count})")
+    if not tie_tolerance >= 0:
+        raise DesignError(f"tie tolerance {tie_tolerance}: expected a non-negative number of dB")
+    return levels
 
 
 def _describe(
