@@ -8,11 +8,15 @@ does not write its own ``__repr__``) and implements two methods:
 - ``to_frame()``: a pandas DataFrame with plain column names; the unit of each column that has one is in
   ``frame.attrs["units"]`` (built with :func:`frame_from_columns`).
 
+A result that takes arrays from its caller calls :func:`freeze_arrays` in ``__post_init__`` so that every array it
+holds is read-only (``result.sn[0, 0] = 1`` raises ``ValueError``).
+
 pandas is optional: :func:`require_pandas` gives a one-line error naming the install command when it is missing.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import html
 from collections.abc import Mapping, Sequence
 from typing import Any
@@ -63,6 +67,17 @@ def readonly(array: Any, dtype: Any = float) -> np.ndarray:
     result = np.array(array, dtype=dtype)
     result.setflags(write=False)
     return result
+
+
+def freeze_arrays(instance: Any) -> None:
+    """Make every ndarray field of the frozen dataclass ``instance`` read-only (writable ones are copied first).
+
+    An array that is read-only already is kept as it is (no copy), so results built from read-only arrays share them.
+    """
+    for field in dataclasses.fields(instance):
+        value = getattr(instance, field.name)
+        if isinstance(value, np.ndarray) and value.flags.writeable:
+            object.__setattr__(instance, field.name, readonly(value, dtype=value.dtype))
 
 
 class Displayed:

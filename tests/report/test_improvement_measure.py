@@ -3,9 +3,9 @@
 import pytest
 
 from robotol.errors import StudyFileError
-from robotol.report import findings, study_document
+from robotol.report import findings, result_tables, study_document
 from robotol.report.document import render_markdown
-from robotol.study import result_tables, run_study, study_from_text
+from robotol.study import run_study, study_from_text
 
 STUDY = """\
 schema_version = 1

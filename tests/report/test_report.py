@@ -7,9 +7,11 @@ import numpy as np
 
 from robotol.report import (
     Bullets,
+    Column,
     Document,
     Heading,
     Paragraph,
+    ResultTable,
     TableBlock,
     csv_text,
     format_cell,
@@ -21,7 +23,7 @@ from robotol.report import (
     study_document,
 )
 from robotol.report.figures import study_figures
-from robotol.study import Column, ResultTable, run_study, study_from_text
+from robotol.study import run_study, study_from_text
 
 TABLE = ResultTable(
     "demo",

@@ -8,8 +8,8 @@ import pytest
 
 from robotol.evaluate import second_moment
 from robotol.report import findings
+from robotol.report.result_tables import anova_table
 from robotol.study import load_results, run_study, save_results, study_from_text
-from robotol.study.tables import anova_table
 
 STUDY = """\
 schema_version = 1

@@ -9,6 +9,7 @@ from study_samples import SMALL_STUDY
 
 from robotol import __version__
 from robotol.errors import RobotolError
+from robotol.report import report_frames
 from robotol.study import load_results, read_study, run_study, save_results
 
 
@@ -105,8 +106,45 @@ def test_load_results_rejects_other_json(tmp_path):
         load_results(path)
 
 
-def test_to_frame_tables_with_units(result):
-    frames = result.to_frame()
+def test_to_frame_is_one_tidy_frame_with_units(result):
+    frame = result.to_frame()
+    assert list(frame.columns) == [
+        "response",
+        "estimator",
+        "case",
+        "L1",
+        "L2",
+        "theta1",
+        "theta2",
+        "sn",
+        "aggregate",
+        "rms_error",
+        "unit",
+        "rms_reduction",
+    ]
+    assert len(frame) == 2 * 3 * 16  # responses x estimators x cases
+    assert frame.attrs["units"]["L1"] == "cm" and frame.attrs["units"]["theta1"] == "deg"
+    assert frame.attrs["units"]["sn"] == "dB" and frame.attrs["units"]["rms_reduction"] == "%"
+    rows = frame[(frame.response == "position") & (frame.estimator == "montecarlo")]
+    estimate = result.estimate("position", "montecarlo")
+    assert np.allclose(rows.sn, estimate.sn_mean)
+    assert np.allclose(rows.rms_error, np.sqrt(estimate.mean_square.mean(axis=1)))
+    assert set(rows.unit) == {"cm"} and set(frame[frame.response == "orientation"].unit) == {"deg"}
+    assert np.allclose(rows.theta1, result.design.tolerances[:, 2])
+    analysis = result.analysis("position", "montecarlo")
+    assert np.allclose(rows.rms_reduction, analysis.improvement.rms_reduction_percent)
+
+
+def test_factor_named_like_a_column_keeps_both(tmp_path):
+    path = tmp_path / "named.toml"
+    path.write_text(SMALL_STUDY.replace('name = "L1"', 'name = "sn"'), encoding="utf-8")
+    frame = run_study(path).to_frame()
+    assert "sn tolerance" in frame.columns and frame.attrs["units"]["sn tolerance"] == "cm"
+    assert frame.attrs["units"]["sn"] == "dB"
+
+
+def test_report_frames_keep_the_report_tables(result):
+    frames = report_frames(result)
     cases = frames["cases"]
     assert list(cases.columns)[:3] == ["case", "L1 tolerance (cm)", "L2 tolerance (cm)"]
     assert "position S/N taguchi (dB)" in cases.columns

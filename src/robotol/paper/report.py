@@ -28,17 +28,18 @@ from robotol.paper.results_json import paper_results_text
 from robotol.report import (
     Block,
     Bullets,
+    Column,
     Document,
     Figure,
     FigureBlock,
     Heading,
     Paragraph,
+    ResultTable,
     TableBlock,
     format_cell,
     render_html,
     render_markdown,
 )
-from robotol.study import Column, ResultTable
 
 FIGURE_DIRECTORY = "figures"
 _STUDY_NAMES = {"two_link": "two-link arm", "rhino": "Rhino robot"}

@@ -15,8 +15,8 @@ import html
 from dataclasses import dataclass
 
 from robotol.report.figures import Figure
+from robotol.report.result_tables import ResultTable
 from robotol.report.tables import html_table, markdown_table
-from robotol.study.tables import ResultTable
 
 
 @dataclass(frozen=True)

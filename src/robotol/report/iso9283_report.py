@@ -31,11 +31,11 @@ from robotol.report.document import (
 )
 from robotol.report.figures import Figure, new_figure, png_bytes
 from robotol.report.format import format_number
+from robotol.report.result_tables import Column, ResultTable
 from robotol.report.study_report import FIGURE_DIRECTORY
 from robotol.report.tables import csv_text, markdown_table
 from robotol.study.iso9283 import Iso9283StudyResult
 from robotol.study.iso9283_section import METRES_PER_UNIT
-from robotol.study.tables import Column, ResultTable
 
 _COUNT_WORDS = {1: "one", 2: "two", 3: "three", 4: "four", 5: "five"}
 

@@ -32,14 +32,7 @@ from robotol.report.document import (
 from robotol.report.figures import Figure, study_figures
 from robotol.report.format import format_number
 from robotol.report.metric_text import rpy_warning_lines
-from robotol.report.tables import csv_text
-from robotol.report.workspace_figures import workspace_figures
-from robotol.report.workspace_text import workspace_blocks, workspace_findings
-from robotol.study.resolve import factor_labels
-from robotol.study.result import DeviationSpread, SNEstimate, StudyAnalysis, StudyResult, result_json_text
-from robotol.study.rpy_check import inflated_rpy_poses
-from robotol.study.spec_result import SpecCase, SpecResponse
-from robotol.study.tables import (
+from robotol.report.result_tables import (
     ResultTable,
     anova_table,
     cases_table,
@@ -52,6 +45,13 @@ from robotol.study.tables import (
     spec_table,
     tightening_table,
 )
+from robotol.report.tables import csv_text
+from robotol.report.workspace_figures import workspace_figures
+from robotol.report.workspace_text import workspace_blocks, workspace_findings
+from robotol.study.resolve import factor_labels
+from robotol.study.result import DeviationSpread, SNEstimate, StudyAnalysis, StudyResult, result_json_text
+from robotol.study.rpy_check import inflated_rpy_poses
+from robotol.study.spec_result import SpecCase, SpecResponse
 from robotol.study.tightening import DirectTighteningChoice, TightenedSet, TighteningBasis
 
 REPORT_FILES = ("results.json", "report.md", "report.html")

@@ -1,4 +1,4 @@
-"""Rendering :class:`robotol.study.tables.ResultTable` as CSV, Markdown and HTML.
+"""Rendering :class:`robotol.report.result_tables.ResultTable` as CSV, Markdown and HTML.
 
 Public names: ``csv_text(table)``, ``markdown_table(table)``, ``html_table(table)``.
 """
@@ -10,7 +10,7 @@ import html
 import io
 
 from robotol.report.format import csv_cell, format_cell
-from robotol.study.tables import ResultTable
+from robotol.report.result_tables import ResultTable
 
 
 def csv_text(table: ResultTable) -> str:

@@ -10,9 +10,9 @@ from __future__ import annotations
 import numpy as np
 
 from robotol.report.figures import Figure, new_figure, png_bytes
+from robotol.report.workspace_tables import case_text
 from robotol.study.result import StudyResult
 from robotol.study.workspace import WorkspaceResponse
-from robotol.study.workspace_tables import case_text
 
 MAX_HEAT_MAP_CELLS = 24
 """Most cells per axis of the joint-space heat map of a sample (about two poses a cell; a grid keeps its points)."""

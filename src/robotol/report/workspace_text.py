@@ -8,14 +8,14 @@ from __future__ import annotations
 from robotol.report.document import Block, Bullets, FigureBlock, Heading, Paragraph, TableBlock
 from robotol.report.figures import Figure
 from robotol.report.format import format_number
-from robotol.study.result import StudyResult
-from robotol.study.workspace import WorkspaceResponse
-from robotol.study.workspace_tables import (
+from robotol.report.workspace_tables import (
     unreachable_table,
     workspace_poses_table,
     workspace_rankings_table,
     workspace_regions_table,
 )
+from robotol.study.result import StudyResult
+from robotol.study.workspace import WorkspaceResponse
 
 
 def _percent(share: float) -> str:

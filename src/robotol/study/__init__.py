@@ -12,11 +12,10 @@ StudyConfig
     The validated study (pydantic, frozen); ``StudyConfig.from_mapping(dict)``.
 StudyResult, SNEstimate, DeviationSpread, StudyAnalysis, FactorSummary, PoseSummary, DesignSummary
     The typed result (``DeviationSpread``: an estimator's deviations and their second moment);
-    ``StudyResult.to_frame()`` gives pandas tables.
+    ``StudyResult.to_frame()`` gives one tidy pandas frame (docs/python-api.md); the report's tables are
+    :func:`robotol.report.result_tables`.
 save_results(result, path), load_results(path)
     JSON round trip.
-result_tables(result) -> tuple[ResultTable, ...]
-    The result as tables of raw values with units in the headers.
 starter_study(robot_name) -> str
     The commented starter file ``robotol init`` writes.
 """
@@ -50,9 +49,6 @@ _PUBLIC = {
     "SCHEMA_VERSION": "robotol.study.schema",
     "StudyConfig": "robotol.study.schema",
     "starter_study": "robotol.study.starter",
-    "Column": "robotol.study.tables",
-    "ResultTable": "robotol.study.tables",
-    "result_tables": "robotol.study.tables",
 }
 
 __all__ = sorted(_PUBLIC)

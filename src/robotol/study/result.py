@@ -1,4 +1,4 @@
-"""The typed result of a study run, its pandas tables, and its JSON round trip.
+"""The typed result of a study run, its display (``repr``, HTML, a tidy pandas frame), and its JSON round trip.
 
 Units: tolerances and joint values in user units (degrees for angles, the robot's length unit for lengths);
 S/N in dB; mean squares in the response unit squared (length unit^2 or deg^2).
@@ -28,6 +28,7 @@ from robotol.analysis import AnovaResult, Improvement, Prediction, ResponseTable
 from robotol.analysis.identifiability import Identifiability
 from robotol.atomic import write_text_atomic
 from robotol.design.assignment import Alias
+from robotol.display import Displayed, frame_from_columns, freeze_arrays
 from robotol.errors import RobotolError, StudyFileError
 from robotol.evaluate.montecarlo import BLOCK_SAMPLES
 from robotol.evaluate.sn import sn_from_mean_square
@@ -55,8 +56,8 @@ def aggregate_sn(sn: np.ndarray, mean_square: np.ndarray, name: str) -> np.ndarr
     raise StudyFileError(f"unknown aggregate {name!r}; valid: {', '.join(AGGREGATES)}")
 
 
-@dataclass(frozen=True)
-class FactorSummary:
+@dataclass(frozen=True, repr=False)
+class FactorSummary(Displayed):
     """One factor: display ``name``, DH ``parameter``, ``unit`` (``"deg"`` or the length unit) and its candidate
     ``tolerances`` in that unit (level 1 first)."""
 
@@ -65,9 +66,21 @@ class FactorSummary:
     unit: str
     tolerances: tuple[float, ...]
 
+    def _summary_lines(self) -> list[str]:
+        values = ", ".join(f"{value:g}" for value in self.tolerances)
+        return [f"FactorSummary {self.name} ({self.parameter}): tolerances {values} {self.unit}"]
 
-@dataclass(frozen=True, eq=False)
-class PoseSummary:
+    def to_frame(self) -> Any:
+        """One row per level: ``level`` (1-based), ``tolerance`` (the factor's unit)."""
+        return frame_from_columns(
+            "FactorSummary.to_frame",
+            {"level": range(1, len(self.tolerances) + 1), "tolerance": self.tolerances},
+            {"tolerance": self.unit},
+        )
+
+
+@dataclass(frozen=True, eq=False, repr=False)
+class PoseSummary(Displayed):
     """The nominal poses.
 
     Attributes
@@ -93,9 +106,39 @@ class PoseSummary:
     rpy_deg: np.ndarray
     rpy_inflation: np.ndarray | None = None
 
+    def __post_init__(self) -> None:
+        freeze_arrays(self)
 
-@dataclass(frozen=True, eq=False)
-class DesignSummary:
+    def _summary_lines(self) -> list[str]:
+        count = len(self.names)
+        lines = [f"PoseSummary: {count} nominal pose{'s' if count != 1 else ''}"]
+        shown = min(count, 8)
+        for index in range(shown):
+            x, y, z = (float(value) for value in self.position[index])
+            lines.append(f"  {self.names[index]} ({self.sources[index]}): position {x:.6g}, {y:.6g}, {z:.6g}")
+        if count > shown:
+            lines.append(f"  ... and {count - shown} more (to_frame() lists them all)")
+        return lines
+
+    def to_frame(self) -> Any:
+        """One row per pose: ``pose``, ``source``, ``joint1`` ... ``jointN`` (degrees for revolute joints, the
+        length unit for prismatic ones: no single unit), ``x``, ``y``, ``z`` (length unit, not recorded here:
+        :attr:`StudyResult.length_unit`), ``roll``, ``pitch``, ``yaw`` (deg) and, with the RPY metric,
+        ``rpy_inflation``."""
+        columns: dict[str, Any] = {"pose": self.names, "source": self.sources}
+        for joint in range(self.joints.shape[1]):
+            columns[f"joint{joint + 1}"] = self.joints[:, joint]
+        for axis, name in enumerate(("x", "y", "z")):
+            columns[name] = self.position[:, axis]
+        for axis, name in enumerate(("roll", "pitch", "yaw")):
+            columns[name] = self.rpy_deg[:, axis]
+        if self.rpy_inflation is not None:
+            columns["rpy_inflation"] = self.rpy_inflation
+        return frame_from_columns("PoseSummary.to_frame", columns, {"roll": "deg", "pitch": "deg", "yaw": "deg"})
+
+
+@dataclass(frozen=True, eq=False, repr=False)
+class DesignSummary(Displayed):
     """The inner and outer designs.
 
     Attributes
@@ -140,10 +183,40 @@ class DesignSummary:
     inner_duplicate_runs: int = 0
     inner_placement: str = ""
 
+    def __post_init__(self) -> None:
+        freeze_arrays(self)
+
     @property
     def cases(self) -> int:
         """Number of tolerance cases."""
         return int(self.levels.shape[0])
+
+    def _summary_lines(self) -> list[str]:
+        factors = self.levels.shape[1]
+        lines = [f"DesignSummary: inner {self.inner_array} ({self.cases} cases, {factors} factors)"]
+        placement = f" ({self.inner_placement})" if self.inner_placement else ""
+        lines.append(f"  inner columns {', '.join(map(str, self.inner_columns))}{placement}")
+        if self.inner_resolution is not None:
+            lines.append(f"  resolution {self.inner_resolution}")
+        if self.inner_duplicate_runs:
+            lines.append(f"  {self.inner_duplicate_runs} duplicate cases")
+        if self.inner_aliases:
+            lines.append(f"  {len(self.inner_aliases)} aliased effects (inner_aliases)")
+        lines.append(
+            f"  outer {self.outer_array}: {self.outer_runs} runs, {self.outer_levels} levels, "
+            f"columns {', '.join(map(str, self.outer_columns))}"
+        )
+        return lines
+
+    def to_frame(self) -> Any:
+        """One row per case: ``case`` (1-based), then per factor j = 1, 2, ...: ``level<j>`` (1-based level) and
+        ``tolerance<j>`` (the factor's user unit, see :attr:`StudyResult.factors`; the result's own frame names
+        the columns by factor)."""
+        columns: dict[str, Any] = {"case": range(1, self.cases + 1)}
+        for factor in range(self.levels.shape[1]):
+            columns[f"level{factor + 1}"] = self.levels[:, factor] + 1
+            columns[f"tolerance{factor + 1}"] = self.tolerances[:, factor]
+        return frame_from_columns("DesignSummary.to_frame", columns, {})
 
 
 @dataclass(frozen=True)
@@ -168,8 +241,8 @@ class DeviationSpread:
     second_moment: float
 
 
-@dataclass(frozen=True, eq=False)
-class SNEstimate:
+@dataclass(frozen=True, eq=False, repr=False)
+class SNEstimate(Displayed):
     """One estimator's per-case, per-pose S/N of one response.
 
     Attributes
@@ -226,9 +299,44 @@ class SNEstimate:
         """The aggregate over poses named ``name`` (``"mean"``, ``"worst"`` or ``"pooled"``), (cases,)."""
         return aggregate_sn(self.sn, self.mean_square, name)
 
+    def __post_init__(self) -> None:
+        freeze_arrays(self)
 
-@dataclass(frozen=True, eq=False)
-class StudyAnalysis:
+    def _summary_lines(self) -> list[str]:
+        cases, poses = self.sn.shape
+        mean = self.sn_mean
+        best, worst = int(np.argmax(mean)), int(np.argmin(mean))
+        return [
+            f"SNEstimate {self.response} by {self.estimator}: {cases} cases x {poses} poses, "
+            f"{self.evaluations} {self.evaluation_kind} evaluations",
+            f"  settings: {self.settings}",
+            f"  S/N mean over poses: best case {best + 1} {mean[best]:.4f} dB, worst case {worst + 1} "
+            f"{mean[worst]:.4f} dB",
+            f"  per case and pose: .sn (dB), .mean_square ({self.unit}^2); to_frame() for a table",
+        ]
+
+    def to_frame(self) -> Any:
+        """One row per case and pose: ``case`` (1-based), ``pose_index`` (0-based, as in ``sn``), ``sn`` (dB),
+        ``sn_low`` and ``sn_high`` (dB, the Monte Carlo interval, NaN for other estimators), ``rms_error`` (the
+        response's unit)."""
+        cases, poses = self.sn.shape
+        missing = np.full((cases, poses), np.nan)
+        return frame_from_columns(
+            "SNEstimate.to_frame",
+            {
+                "case": np.repeat(np.arange(1, cases + 1), poses),
+                "pose_index": np.tile(np.arange(poses), cases),
+                "sn": self.sn.ravel(),
+                "sn_low": (missing if self.sn_low is None else self.sn_low).ravel(),
+                "sn_high": (missing if self.sn_high is None else self.sn_high).ravel(),
+                "rms_error": np.sqrt(self.mean_square).ravel(),
+            },
+            {"sn": "dB", "sn_low": "dB", "sn_high": "dB", "rms_error": self.unit},
+        )
+
+
+@dataclass(frozen=True, eq=False, repr=False)
+class StudyAnalysis(Displayed):
     """Steps 6-8 of the paper on one estimator's S/N of one response, aggregated over poses.
 
     Attributes
@@ -262,9 +370,46 @@ class StudyAnalysis:
     prediction: Prediction
     tightening_basis: TighteningBasis | None = None
 
+    def __post_init__(self) -> None:
+        freeze_arrays(self)
 
-@dataclass(frozen=True, eq=False)
-class StudyResult:
+    def _summary_lines(self) -> list[str]:
+        best = int(np.argmax(self.sn))
+        reference = self.improvement.reference
+        lines = [
+            f"StudyAnalysis {self.response} by {self.estimator} ({self.aggregate} over poses): "
+            f"{self.sn.shape[0]} cases",
+            f"  best case {best + 1}: S/N {self.sn[best]:.4f} dB, RMS error "
+            f"{self.improvement.rms_reduction_percent[best]:.1f} % lower than case {reference + 1} "
+            f"({self.sn[reference]:.4f} dB)",
+        ]
+        for choice in self.tightening[:3]:
+            names = " or ".join(", ".join(names) for names in choice.factors)
+            lines.append(
+                f"  tighten {choice.tightened_count}: {names}: S/N {choice.sn:.4f} dB, RMS error "
+                f"{choice.rms_reduction_percent:.1f} % lower"
+            )
+        if len(self.tightening) > 3:
+            lines.append(f"  ... {len(self.tightening) - 3} more sets in .tightening")
+        lines.append("  .response_table, .anova, .prediction; to_frame() for the cases")
+        return lines
+
+    def to_frame(self) -> Any:
+        """One row per case: ``case`` (1-based), ``sn`` (dB, the analysed aggregate), ``rms_reduction`` (%,
+        against the reference case ``improvement.reference``)."""
+        return frame_from_columns(
+            "StudyAnalysis.to_frame",
+            {
+                "case": range(1, self.sn.shape[0] + 1),
+                "sn": self.sn,
+                "rms_reduction": self.improvement.rms_reduction_percent,
+            },
+            {"sn": "dB", "rms_reduction": "%"},
+        )
+
+
+@dataclass(frozen=True, eq=False, repr=False)
+class StudyResult(Displayed):
     """Everything a study run produced.
 
     Attributes
@@ -365,29 +510,105 @@ class StudyResult:
             counts[item.estimator] = counts.get(item.estimator, 0) + item.evaluations
         return counts
 
-    def to_frame(self) -> dict[str, Any]:
-        """The result's tables as pandas DataFrames, by name (see :func:`robotol.study.tables.result_tables`).
+    def _summary_lines(self) -> list[str]:
+        design = self.design
+        poses = len(self.poses.names)
+        lines = [
+            f"StudyResult {self.config.study.name!r}: robot {self.robot_name} ({self.length_unit}), "
+            f"{len(self.factors)} factors, {design.inner_array} ({design.cases} cases) x {design.outer_array} "
+            f"({design.outer_runs} runs), {poses} pose{'s' if poses != 1 else ''}",
+            f"  estimators: {', '.join(self.estimators)}; evaluations "
+            + ", ".join(f"{name} {count}" for name, count in self.evaluation_counts().items())
+            + ("" if self.seed is None else f"; seed {self.seed}"),
+        ]
+        for response in self.responses:
+            estimator = self.primary_estimator_of(response)
+            try:
+                analysis = self.analysis(response, estimator)
+            except RobotolError:
+                continue
+            unit = self.estimate(response, estimator).unit
+            best, worst = int(np.argmax(analysis.sn)), int(np.argmin(analysis.sn))
+            line = (
+                f"  {response} ({estimator} S/N, {analysis.aggregate} over poses): best case {best + 1} "
+                f"{analysis.sn[best]:.3f} dB (RMS {10 ** (-analysis.sn[best] / 20):.4g} {unit}), worst case "
+                f"{worst + 1} {analysis.sn[worst]:.3f} dB"
+            )
+            if analysis.tightening:
+                first = analysis.tightening[0]
+                line += (
+                    f"; tighten first {' or '.join(', '.join(names) for names in first.factors)} "
+                    f"(RMS -{first.rms_reduction_percent:.1f} %)"
+                )
+            lines.append(line)
+        if self.spec is not None:
+            for item in self.spec.responses:
+                case = item.best_case()
+                lines.append(
+                    f"  {item.response} spec: best case {case.case} {100 * case.yield_fraction:.1f} % within "
+                    f"{item.limit:g} {item.unit}"
+                )
+        if self.workspace is not None:
+            lines.append(f"  workspace: {len(self.workspace.pose_sets)} pose sets (.workspace)")
+        if self.identifiability is not None and self.identifiability.flagged:
+            lines.append(f"  not identifiable over these poses: {', '.join(self.identifiability.flagged)}")
+        lines.append(
+            "  next: .to_frame() (a row per response, estimator and case), .analysis(response).anova, "
+            ".estimate(response, estimator), robotol.report.write_study_report(result, directory)"
+        )
+        return lines
+
+    def to_frame(self) -> Any:
+        """The result as one tidy pandas DataFrame: one row per response, estimator and case.
+
+        Columns (units in ``frame.attrs["units"]``; docs/python-api.md):
+
+        - ``response`` (``"position"`` / ``"orientation"``), ``estimator``, ``case`` (1-based);
+        - one column per factor, named by its display name (``"<name> tolerance"`` when the name is one of the
+          other columns): the case's tolerance, in the factor's user unit (degrees for angles, the length unit);
+        - ``sn`` (dB): the S/N aggregated over poses by the response's ``[analysis] aggregate``;
+        - ``aggregate``: that aggregate (``"mean"``, ``"worst"``, ``"pooled"``);
+        - ``rms_error``: the RMS error over every pose (the root of the mean square averaged over poses), in the
+          row's ``unit`` (the length unit for position, ``"deg"`` for orientation);
+        - ``rms_reduction`` (%): the analysed S/N's RMS reduction against the analysis' reference case (NaN without
+          an analysis of that response and estimator).
 
         Raises
         ------
         RobotolError
             When pandas is not installed (``pip install pandas``; from a clone, ``pip install '.[pandas]'``).
         """
-        try:
-            import pandas
-        except ImportError:
-            raise RobotolError(
-                "StudyResult.to_frame needs pandas, which is not installed: python -m pip install pandas "
-                "(or, from a robotol clone, python -m pip install '.[pandas]')"
-            ) from None
-        from robotol.study.tables import result_tables
-
-        frames = {}
-        for table in result_tables(self):
-            frames[table.name] = pandas.DataFrame(
-                [list(row) for row in table.rows], columns=[column.header for column in table.columns]
-            )
-        return frames
+        fixed = ("response", "estimator", "case", "sn", "aggregate", "rms_error", "unit", "rms_reduction")
+        factor_columns = [name if name not in fixed else f"{name} tolerance" for name in self.factor_names]
+        cases = self.design.cases
+        columns: dict[str, list[Any]] = {name: [] for name in ("response", "estimator", "case", *factor_columns)}
+        columns.update({name: [] for name in ("sn", "aggregate", "rms_error", "unit", "rms_reduction")})
+        for estimate in self.estimates:
+            aggregate = self.analysis_settings(estimate.response).aggregate
+            reduction = np.full(cases, np.nan)
+            for analysis in self.analyses:
+                if analysis.response == estimate.response and analysis.estimator == estimate.estimator:
+                    reduction = analysis.improvement.rms_reduction_percent
+            columns["response"] += [estimate.response] * cases
+            columns["estimator"] += [estimate.estimator] * cases
+            columns["case"] += list(range(1, cases + 1))
+            for index, name in enumerate(factor_columns):
+                columns[name] += self.design.tolerances[:, index].tolist()
+            columns["sn"] += estimate.aggregate(aggregate).tolist()
+            columns["aggregate"] += [aggregate] * cases
+            columns["rms_error"] += np.sqrt(np.mean(estimate.mean_square, axis=1)).tolist()
+            columns["unit"] += [estimate.unit] * cases
+            columns["rms_reduction"] += np.asarray(reduction, dtype=float).tolist()
+        units = {name: factor.unit for name, factor in zip(factor_columns, self.factors, strict=True)}
+        response_units = sorted({estimate.unit for estimate in self.estimates})
+        units.update(
+            {
+                "sn": "dB",
+                "rms_error": response_units[0] if len(response_units) == 1 else "the row's unit column",
+                "rms_reduction": "%",
+            }
+        )
+        return frame_from_columns("StudyResult.to_frame", columns, units)
 
 
 # --- JSON round trip -------------------------------------------------------------------------------------------

@@ -8,8 +8,8 @@ Public names: ``case_text(view)``, ``workspace_poses_table``, ``workspace_region
 
 from __future__ import annotations
 
+from robotol.report.result_tables import Column, ResultTable
 from robotol.study.result import StudyResult
-from robotol.study.tables import Column, ResultTable
 from robotol.study.workspace import WorkspaceResponse
 
 

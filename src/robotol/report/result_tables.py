@@ -1,9 +1,11 @@
 """The result of a study as named tables of raw (unrounded) values with units in the column headers.
 
-The same tables feed :meth:`StudyResult.to_frame` (pandas) and the report's CSV, Markdown and HTML (which alone
-round and format). Every column states its unit; unit-free columns (counts, names, F, p) say so by having none.
+These tables feed the report's CSV, Markdown and HTML (which alone round and format), and :func:`report_frames`
+gives them as pandas frames. Every column states its unit; unit-free columns (counts, names, F, p) say so by having
+none. (The tidy frame of a result, one row per response, estimator and case, is :meth:`StudyResult.to_frame`.)
 
-Public names: ``Column``, ``ResultTable``, ``result_tables(result) -> tuple[ResultTable, ...]``.
+Public names: ``Column``, ``ResultTable``, ``result_tables(result) -> tuple[ResultTable, ...]``,
+``report_frames(result) -> dict[str, DataFrame]``.
 """
 
 from __future__ import annotations
@@ -14,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from robotol.analysis import percent_improvement
+from robotol.display import require_pandas
 from robotol.errors import RobotolError
 from robotol.study.result import StudyAnalysis, StudyResult
 from robotol.study.tightening import TightenedSet
@@ -449,7 +452,24 @@ def result_tables(result: StudyResult) -> tuple[ResultTable, ...]:
         tables += [spec_table(result, spec.response) for spec in result.spec.responses]
     tables.append(evaluations_table(result))
     # Imported here: the workspace tables build on this module's Column and ResultTable.
-    from robotol.study.workspace_tables import workspace_tables
+    from robotol.report.workspace_tables import workspace_tables
 
     tables += workspace_tables(result)
     return tuple(tables)
+
+
+def report_frames(result: StudyResult) -> dict[str, Any]:
+    """The report's tables (:func:`result_tables`) as pandas DataFrames by table name, headers ``"name (unit)"``.
+
+    Raises
+    ------
+    RobotolError
+        When pandas is not installed.
+    """
+    pandas = require_pandas("report_frames")
+    return {
+        table.name: pandas.DataFrame(
+            [list(row) for row in table.rows], columns=[column.header for column in table.columns]
+        )
+        for table in result_tables(result)
+    }
