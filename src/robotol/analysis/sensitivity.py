@@ -26,6 +26,7 @@ from __future__ import annotations
 import concurrent.futures
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -34,6 +35,7 @@ from robotol.analysis.roundoff import snap_ties
 from robotol.compat import generator_keyword
 from robotol.design.experiment import scaled_deviations
 from robotol.design.factors import parameter_flat_indices
+from robotol.display import Displayed, frame_from_columns, freeze_arrays, readonly
 from robotol.errors import RobotolError, UnknownNameError
 from robotol.evaluate.batch import evaluate_deviations
 from robotol.evaluate.budget import DEFAULT_MEMORY_BYTES, evaluations_within
@@ -44,8 +46,8 @@ from robotol.evaluate.responses import check_response, response_unit
 SOBOL_DISTRIBUTIONS: tuple[str, ...] = ("normal", "uniform", "truncated-normal")
 
 
-@dataclass(frozen=True)
-class SobolIndices:
+@dataclass(frozen=True, repr=False)
+class SobolIndices(Displayed):
     """Sobol indices of the pose error with respect to each factor's deviation.
 
     Attributes
@@ -85,6 +87,40 @@ class SobolIndices:
     samples: int
     evaluations: int
 
+    def __post_init__(self) -> None:
+        freeze_arrays(self)
+
+    def _summary_lines(self) -> list[str]:
+        order = np.argsort(-self.total_mean, kind="stable")
+        lines = [
+            f"SobolIndices of the {self.response} error: {len(self.parameters)} factors x {len(self.pose_names)} "
+            f"poses, {self.samples} base samples ({self.distribution}), {self.evaluations} evaluations"
+        ]
+        for index in order[:12]:
+            lines.append(
+                f"  {self.parameters[index]}: total {self.total_mean[index]:.3f}, first order "
+                f"{self.first_order_mean[index]:.3f} (mean over poses)"
+            )
+        if len(order) > 12:
+            lines.append(f"  ... {len(order) - 12} more factors; to_frame() lists every factor and pose")
+        return lines
+
+    def to_frame(self) -> Any:
+        """One row per pose and factor: ``pose``, ``parameter``, ``first_order``, ``total`` (unit-free indices)
+        and ``tolerance`` (the deviation scale, radians or the length unit)."""
+        poses, factors = self.first_order.shape
+        return frame_from_columns(
+            "SobolIndices.to_frame",
+            {
+                "pose": np.repeat(np.asarray(self.pose_names, dtype=object), factors),
+                "parameter": list(self.parameters) * poses,
+                "first_order": self.first_order.ravel(),
+                "total": self.total.ravel(),
+                "tolerance": np.tile(self.tolerances, poses),
+            },
+            {},
+        )
+
 
 def _distributions(tolerances: np.ndarray, distribution: str, k: float) -> list:
     from scipy import stats
@@ -98,12 +134,6 @@ def _distributions(tolerances: np.ndarray, distribution: str, k: float) -> list:
     if distribution == "uniform":
         return [stats.uniform(loc=-t, scale=2.0 * t) for t in tolerances]
     return [stats.truncnorm(-k, k, loc=0.0, scale=t / k) for t in tolerances]
-
-
-def _readonly(array: np.ndarray) -> np.ndarray:
-    result = np.array(array, dtype=float)
-    result.setflags(write=False)
-    return result
 
 
 def _sobol_task(robot, indices, deviations: np.ndarray, poses: NominalPoses, response: str, metric: str) -> np.ndarray:
@@ -195,11 +225,11 @@ def sobol_indices(
     return SobolIndices(
         parameters=names,
         pose_names=tuple(poses.names),
-        first_order=_readonly(first),
-        total=_readonly(total),
-        first_order_mean=_readonly(first.mean(axis=0)),
-        total_mean=_readonly(total.mean(axis=0)),
-        tolerances=_readonly(values),
+        first_order=readonly(first),
+        total=readonly(total),
+        first_order_mean=readonly(first.mean(axis=0)),
+        total_mean=readonly(total.mean(axis=0)),
+        tolerances=readonly(values),
         distribution=distribution,
         k=float(k),
         response=response,
@@ -209,8 +239,8 @@ def sobol_indices(
     )
 
 
-@dataclass(frozen=True)
-class RankAgreement:
+@dataclass(frozen=True, repr=False)
+class RankAgreement(Displayed):
     """How well two importance rankings of the same factors agree.
 
     Attributes
@@ -241,6 +271,32 @@ class RankAgreement:
     most_significant_sobol: str
     most_significant_anova: str
     agree_on_most_significant: bool
+
+    def __post_init__(self) -> None:
+        freeze_arrays(self)
+
+    def _summary_lines(self) -> list[str]:
+        verdict = "agree" if self.agree_on_most_significant else "differ"
+        return [
+            f"RankAgreement: Kendall tau {self.tau:.3g} (p = {self.p_value:.3g}) over {len(self.parameters)} factors",
+            f"  most important: {self.most_significant_sobol} (Sobol), {self.most_significant_anova} (ANOVA): "
+            f"they {verdict}",
+        ]
+
+    def to_frame(self) -> Any:
+        """One row per factor: ``parameter``, ``sobol_total``, ``anova`` (importances), ``sobol_rank``,
+        ``anova_rank`` (1 = most important)."""
+        return frame_from_columns(
+            "RankAgreement.to_frame",
+            {
+                "parameter": self.parameters,
+                "sobol_total": self.sobol_total,
+                "anova": self.anova,
+                "sobol_rank": self.sobol_rank,
+                "anova_rank": self.anova_rank,
+            },
+            {},
+        )
 
 
 def _ranks(importance: np.ndarray) -> np.ndarray:
@@ -282,8 +338,8 @@ def rank_agreement(parameters: Sequence[str], sobol_total: np.ndarray, anova: np
     top_anova = names[int(np.argmax(variance))]
     return RankAgreement(
         parameters=names,
-        sobol_total=_readonly(sobol),
-        anova=_readonly(variance),
+        sobol_total=readonly(sobol),
+        anova=readonly(variance),
         sobol_rank=_ranks(sobol),
         anova_rank=_ranks(variance),
         tau=tau,

@@ -39,12 +39,13 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
-from typing import Literal, get_args
+from typing import Any, Literal, get_args
 
 import numpy as np
 
 from robotol.design.experiment import scaled_deviations
 from robotol.design.factors import parameter_flat_indices
+from robotol.display import Displayed, frame_from_columns, freeze_arrays
 from robotol.errors import RobotolError
 from robotol.evaluate.budget import DEFAULT_MEMORY_BYTES, bytes_per_evaluation, check_memory
 from robotol.evaluate.distributions import check_distribution, standard_multipliers
@@ -132,8 +133,8 @@ def joint_noise(robot, per_joint: Mapping[int, tuple[str, float]]) -> JointNoise
     return JointNoise(tuple(kinds), values)
 
 
-@dataclass(frozen=True, eq=False)
-class Iso9283Units:
+@dataclass(frozen=True, eq=False, repr=False)
+class Iso9283Units(Displayed):
     """ISO 9283 figures of every unit at every pose.
 
     Attributes
@@ -169,6 +170,35 @@ class Iso9283Units:
     def robots(self) -> int:
         """Number of units R."""
         return int(self.ap.shape[0])
+
+    def __post_init__(self) -> None:
+        freeze_arrays(self)
+
+    def _summary_lines(self) -> list[str]:
+        return [
+            f"Iso9283Units: {self.robots} robots x {len(self.pose_names)} poses ({', '.join(self.pose_names)}), "
+            f"{self.cycles} cycles per pose, {self.evaluations} forward-kinematics evaluations",
+            f"  AP: mean {float(np.mean(self.ap)):.4g}, max {float(np.max(self.ap)):.4g}; RP: mean "
+            f"{float(np.mean(self.rp)):.4g}, max {float(np.max(self.rp)):.4g} (length unit)",
+            "  .ap, .rp (robots x poses); to_frame() for a table",
+        ]
+
+    def to_frame(self) -> Any:
+        """One row per robot and pose: ``robot`` (0-based), ``pose``, ``ap``, ``rp`` (the robot's length unit,
+        not recorded here), ``apa``, ``apb``, ``apc``, ``rpa``, ``rpb``, ``rpc`` (rad)."""
+        robots, poses = self.ap.shape
+        columns: dict[str, Any] = {
+            "robot": np.repeat(np.arange(robots), poses),
+            "pose": list(self.pose_names) * robots,
+            "ap": self.ap.ravel(),
+            "rp": self.rp.ravel(),
+        }
+        for axis, letter in enumerate("abc"):
+            columns[f"ap{letter}"] = self.orientation_accuracy[:, :, axis].ravel()
+        for axis, letter in enumerate("abc"):
+            columns[f"rp{letter}"] = self.orientation_repeatability[:, :, axis].ravel()
+        units = {f"{figure}{letter}": "rad" for figure in ("ap", "rp") for letter in "abc"}
+        return frame_from_columns("Iso9283Units.to_frame", columns, units)
 
 
 def _check_count(value, what: str, minimum: int, maximum: int) -> int:
@@ -359,8 +389,8 @@ def iso9283_population(
     return _simulate(robot, poses, robots, of_block, noise, cycles, seed, memory_bytes, progress)
 
 
-@dataclass(frozen=True, eq=False)
-class Iso9283Statistics:
+@dataclass(frozen=True, eq=False, repr=False)
+class Iso9283Statistics(Displayed):
     """Population statistics of :class:`Iso9283Units`.
 
     Attributes
@@ -398,6 +428,49 @@ class Iso9283Statistics:
     ap_within_all: float | None
     rp_within_all: float | None
     both_within_all: float | None
+
+    def __post_init__(self) -> None:
+        freeze_arrays(self)
+
+    def _summary_lines(self) -> list[str]:
+        lines = [f"Iso9283Statistics: {self.ap_mean.shape[0]} poses"]
+        lines.append(
+            f"  AP mean {float(np.max(self.ap_mean)):.4g} at the worst pose, max {float(np.max(self.ap_max)):.4g}; "
+            f"RP mean {float(np.max(self.rp_mean)):.4g} at the worst pose, max {float(np.max(self.rp_max)):.4g}"
+        )
+        for name, limit, within in (
+            ("AP", self.ap_limit, self.ap_within_all),
+            ("RP", self.rp_limit, self.rp_within_all),
+        ):
+            if limit is not None and within is not None:
+                lines.append(f"  {100 * within:.1f} % of robots meet {name} <= {limit:g} at every pose")
+        if self.both_within_all is not None:
+            lines.append(f"  {100 * self.both_within_all:.1f} % meet both")
+        return lines
+
+    def frame_columns(self) -> dict[str, Any]:
+        """The columns of :meth:`to_frame` after ``pose_index``, by name (shared with the study result's frame)."""
+        columns: dict[str, Any] = {"ap_mean": self.ap_mean}
+        for index, level in enumerate(self.quantile_levels):
+            columns[f"ap_q{level:g}"] = self.ap_quantiles[index]
+        columns["ap_max"] = self.ap_max
+        columns["rp_mean"] = self.rp_mean
+        for index, level in enumerate(self.quantile_levels):
+            columns[f"rp_q{level:g}"] = self.rp_quantiles[index]
+        columns["rp_max"] = self.rp_max
+        if self.ap_within is not None:
+            columns["ap_within"] = self.ap_within
+        if self.rp_within is not None:
+            columns["rp_within"] = self.rp_within
+        return columns
+
+    def to_frame(self) -> Any:
+        """One row per pose: ``pose_index`` (0-based), ``ap_mean``, ``ap_q<level>`` per quantile level,
+        ``ap_max``, the same for ``rp``, all in the robot's length unit (not recorded here), and with limits
+        ``ap_within``, ``rp_within`` (fractions of the robots within the limit at that pose)."""
+        columns = {"pose_index": np.arange(self.ap_mean.shape[0]), **self.frame_columns()}
+        units = {name: "fraction" for name in ("ap_within", "rp_within") if name in columns}
+        return frame_from_columns("Iso9283Statistics.to_frame", columns, units)
 
 
 def _check_limit(value, what: str) -> float | None:

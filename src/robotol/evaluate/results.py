@@ -13,24 +13,31 @@ Public names
 ------------
 ``Estimate`` (the common fields), ``TaguchiEstimate``, ``MonteCarloEstimate``, ``AnalyticEstimate``;
 ``EstimatorName``, ``ESTIMATOR_NAMES``.
+
+Every estimate has a short ``repr``, an HTML view, and ``to_frame()``: one row per case and pose with columns
+``case`` (1-based), ``pose`` (name), one column per toleranced parameter (the case's tolerance, radians or the
+length unit), ``sn`` (dB), ``rms_error`` (the response's unit) and, for Monte Carlo, ``sn_low``, ``sn_high`` (dB);
+the units are in ``frame.attrs["units"]``. Its arrays are read-only.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Literal, get_args
+from typing import Any, Literal, get_args
 
 import numpy as np
 
+from robotol.display import Displayed, frame_from_columns, freeze_arrays
 from robotol.evaluate.population import PopulationStatistics
 from robotol.evaluate.sn import sn_from_mean_square
+from robotol.kinematics.robot import parameter_is_angle
 
 EstimatorName = Literal["taguchi", "montecarlo", "analytic"]
 ESTIMATOR_NAMES: tuple[str, ...] = get_args(EstimatorName)
 
 
-@dataclass(frozen=True, eq=False)
-class Estimate:
+@dataclass(frozen=True, eq=False, repr=False)
+class Estimate(Displayed):
     """Per-case, per-pose smaller-the-better S/N estimated by one method.
 
     Attributes
@@ -94,8 +101,55 @@ class Estimate:
         """(cases,) -10 log10 of the mean square averaged over poses, dB."""
         return sn_from_mean_square(np.mean(self.mean_square, axis=1))
 
+    def __post_init__(self) -> None:
+        freeze_arrays(self)
 
-@dataclass(frozen=True, eq=False)
+    def _settings(self) -> str:
+        return ""
+
+    def _summary_lines(self) -> list[str]:
+        response = self.response if self.orientation_metric is None else f"{self.response} ({self.orientation_metric})"
+        mean = self.sn_mean
+        best, worst = int(np.argmax(mean)), int(np.argmin(mean))
+        lines = [
+            f"{type(self).__name__} of {response}: {self.cases} cases x {self.poses} "
+            f"pose{'s' if self.poses != 1 else ''}, "
+            f"{self.evaluations} {self.evaluation_kind} evaluations",
+            f"  parameters: {', '.join(self.parameters)}",
+        ]
+        if self._settings():
+            lines.append(f"  {self._settings()}")
+        lines.append(
+            f"  S/N mean over poses: best case {best + 1} {mean[best]:.4f} dB, worst case {worst + 1} "
+            f"{mean[worst]:.4f} dB (RMS {10 ** (-mean[worst] / 20):.4g} {self.unit})"
+        )
+        lines.append("  .sn, .mean_square (cases x poses), .sn_mean, .sn_worst, .sn_pooled; to_frame() for a table")
+        return lines
+
+    def _frame_columns(self) -> tuple[dict[str, Any], dict[str, str]]:
+        cases, poses = self.sn.shape
+        columns: dict[str, Any] = {
+            "case": np.repeat(np.arange(1, cases + 1), poses),
+            "pose": [name for _ in range(cases) for name in self.pose_names],
+        }
+        units: dict[str, str] = {}
+        # A position error is in the robot's length unit; an orientation estimate does not record that unit.
+        length_unit = self.unit if self.response == "position" else "the robot's length unit"
+        for index, parameter in enumerate(self.parameters):
+            columns[parameter] = np.repeat(self.tolerances[:, index], poses)
+            units[parameter] = "rad" if parameter_is_angle(parameter) else length_unit
+        columns["sn"] = self.sn.ravel()
+        columns["rms_error"] = np.sqrt(self.mean_square).ravel()
+        units.update({"sn": "dB", "rms_error": self.unit})
+        return columns, units
+
+    def to_frame(self) -> Any:
+        """One row per case and pose (the module docstring lists the columns)."""
+        columns, units = self._frame_columns()
+        return frame_from_columns(f"{type(self).__name__}.to_frame", columns, units)
+
+
+@dataclass(frozen=True, eq=False, repr=False)
 class TaguchiEstimate(Estimate):
     """The outer-array (Taguchi) estimate.
 
@@ -119,8 +173,12 @@ class TaguchiEstimate(Estimate):
     outer_runs: int
     mean_error: np.ndarray
 
+    def _settings(self) -> str:
+        columns = ", ".join(str(column + 1) for column in self.noise_columns)
+        return f"outer array {self.noise_array}, columns {columns}, {self.noise_levels} levels, {self.outer_runs} runs"
 
-@dataclass(frozen=True, eq=False)
+
+@dataclass(frozen=True, eq=False, repr=False)
 class MonteCarloEstimate(Estimate):
     """The sampled (Monte Carlo) estimate, with a confidence interval on each S/N.
 
@@ -158,8 +216,23 @@ class MonteCarloEstimate(Estimate):
     mean_error: np.ndarray
     population: PopulationStatistics | None = None
 
+    def _settings(self) -> str:
+        spread = "" if self.distribution == "uniform" else f", sigma = t/{self.k:g}"
+        return (
+            f"{self.samples} samples per case, {self.distribution}{spread}, seed {self.seed}, "
+            f"{self.confidence:.0%} intervals"
+        )
 
-@dataclass(frozen=True, eq=False)
+    def to_frame(self) -> Any:
+        """One row per case and pose, with the interval ``sn_low``, ``sn_high`` (dB) beside ``sn``."""
+        columns, units = self._frame_columns()
+        columns["sn_low"] = self.sn_low.ravel()
+        columns["sn_high"] = self.sn_high.ravel()
+        units.update({"sn_low": "dB", "sn_high": "dB"})
+        return frame_from_columns("MonteCarloEstimate.to_frame", columns, units)
+
+
+@dataclass(frozen=True, eq=False, repr=False)
 class AnalyticEstimate(Estimate):
     """The first-order (Jacobian) estimate E[y^2] = trace(J Sigma J^T).
 
@@ -177,3 +250,8 @@ class AnalyticEstimate(Estimate):
     k: float
     variances: np.ndarray
     correlation: np.ndarray
+
+    def _settings(self) -> str:
+        spread = "" if self.distribution == "uniform" else f", sigma = t/{self.k:g}"
+        correlated = "" if np.allclose(self.correlation, np.eye(self.correlation.shape[0])) else ", correlated"
+        return f"first order, {self.distribution}{spread}{correlated}"

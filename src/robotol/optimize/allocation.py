@@ -25,14 +25,16 @@ import concurrent.futures
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Literal, get_args
+from typing import Any, Literal, get_args
 
 import numpy as np
 
+from robotol.display import Displayed, frame_from_columns, freeze_arrays, readonly
 from robotol.errors import DesignError, RobotolError, UnknownNameError
 from robotol.evaluate.budget import DEFAULT_MEMORY_BYTES, rows_within
 from robotol.evaluate.engine import run_tasks
 from robotol.evaluate.sn import sn_from_mean_square
+from robotol.kinematics.robot import parameter_is_angle
 from robotol.optimize.costs import FactorCost
 from robotol.optimize.model import MeanSquareModel, Target
 
@@ -45,8 +47,8 @@ _CHUNK = 65_536
 _FEASIBILITY_RTOL = 1e-12
 
 
-@dataclass(frozen=True)
-class ParetoFront:
+@dataclass(frozen=True, repr=False)
+class ParetoFront(Displayed):
     """Non-dominated designs: no other design is at most as costly with at least the S/N (one strictly).
 
     Attributes
@@ -68,9 +70,29 @@ class ParetoFront:
         """Number of designs K on the front."""
         return int(self.cost.shape[0])
 
+    def __post_init__(self) -> None:
+        freeze_arrays(self)
 
-@dataclass(frozen=True)
-class Allocation:
+    def _summary_lines(self) -> list[str]:
+        if self.points == 0:
+            return ["ParetoFront: no designs"]
+        return [
+            f"ParetoFront: {self.points} designs from cost {self.cost[0]:.4g} ({self.sn_db[0]:.4g} dB) to "
+            f"{self.cost[-1]:.4g} ({self.sn_db[-1]:.4g} dB)",
+            "  .cost, .sn_db (K,), .tolerances (K, F); to_frame() for a table",
+        ]
+
+    def to_frame(self) -> Any:
+        """One row per design, cheapest first: ``cost``, ``sn`` (dB), ``tolerance1`` ... ``toleranceF`` (the
+        factors in the allocation's order, radians or the length unit)."""
+        columns: dict[str, Any] = {"cost": self.cost, "sn": self.sn_db}
+        for index in range(self.tolerances.shape[1] if self.tolerances.ndim == 2 else 0):
+            columns[f"tolerance{index + 1}"] = self.tolerances[:, index]
+        return frame_from_columns("ParetoFront.to_frame", columns, {"sn": "dB"})
+
+
+@dataclass(frozen=True, repr=False)
+class Allocation(Displayed):
     """The cheapest tolerance set meeting a target (or, if none does, the tightest one and ``feasible=False``).
 
     Attributes
@@ -154,11 +176,48 @@ class Allocation:
     solver_message: str = ""
     no_effect: tuple[str, ...] = ()
 
+    def __post_init__(self) -> None:
+        freeze_arrays(self)
 
-def _readonly(array: np.ndarray) -> np.ndarray:
-    result = np.array(array, dtype=float)
-    result.setflags(write=False)
-    return result
+    def _summary_lines(self) -> list[str]:
+        verdict = "meets" if self.feasible else "cannot meet"
+        lines = [
+            f"Allocation ({self.method}): {verdict} {self.target.kind} = {self.target.value:g} "
+            f"({self.target.aggregate} over {self.pose_sn_db.shape[0]} poses) at cost {self.cost:.4g}",
+            f"  {self.response} S/N {self.sn_db:.4g} dB, RMS error {self.rms_error:.4g} {self.unit}; limiting pose "
+            f"{self.limiting_pose + 1}; best achievable {self.best_sn_db:.4g} dB",
+        ]
+        for name, value, share in zip(self.parameters, self.tolerances, self.contribution, strict=True):
+            lines.append(f"  {name}: {value:.4g} {self._tolerance_unit(name)} ({100 * share:.1f} % of the error)")
+        if self.widenable:
+            lines.append(f"  widenable at no loss: {', '.join(self.widenable)}")
+        if not self.converged:
+            lines.append(f"  not converged: {self.solver_message}")
+        return lines
+
+    def _tolerance_unit(self, parameter: str) -> str:
+        # A position error is in the robot's length unit; an orientation allocation does not record that unit.
+        if parameter_is_angle(parameter):
+            return "rad"
+        return self.unit if self.response == "position" else "length unit"
+
+    def to_frame(self) -> Any:
+        """One row per factor: ``parameter``, ``tolerance`` and ``widening_limit`` (in the row's ``unit``:
+        radians or the length unit), ``contribution`` (fraction of the limiting or pooled mean square),
+        ``widenable``, ``no_effect`` (bools)."""
+        return frame_from_columns(
+            "Allocation.to_frame",
+            {
+                "parameter": self.parameters,
+                "tolerance": self.tolerances,
+                "widening_limit": self.widening_limits,
+                "unit": [self._tolerance_unit(name) for name in self.parameters],
+                "contribution": self.contribution,
+                "widenable": [name in self.widenable for name in self.parameters],
+                "no_effect": [name in self.no_effect for name in self.parameters],
+            },
+            {"contribution": "fraction"},
+        )
 
 
 def _total_cost(costs: Sequence[FactorCost], tolerances: np.ndarray) -> np.ndarray:
@@ -173,7 +232,7 @@ def _pareto(cost: np.ndarray, sn_db: np.ndarray, tolerances: np.ndarray) -> Pare
     keep = np.ones(cost.shape[0], dtype=bool)
     # A later (costlier) design must improve the S/N by more than round-off to be non-dominated.
     keep[1:] = sn_db[1:] > running_best[:-1] + 1e-9
-    return ParetoFront(cost=_readonly(cost[keep]), sn_db=_readonly(sn_db[keep]), tolerances=_readonly(tolerances[keep]))
+    return ParetoFront(cost=readonly(cost[keep]), sn_db=readonly(sn_db[keep]), tolerances=readonly(tolerances[keep]))
 
 
 def _check_inputs(model: MeanSquareModel, costs: Sequence[FactorCost]) -> None:
@@ -540,26 +599,26 @@ def allocate(
         cost_value = float(_total_cost(costs, tolerances))
     return Allocation(
         parameters=model.parameters,
-        tolerances=_readonly(tolerances),
+        tolerances=readonly(tolerances),
         cost=cost_value,
         feasible=bool(feasible),
         method=chosen_method,
         target=target,
         response=model.response,
         unit=model.unit,
-        pose_mean_square=_readonly(pose_mean_square),
+        pose_mean_square=readonly(pose_mean_square),
         mean_square=mean_square,
         sn_db=float(sn_from_mean_square(mean_square)),
         rms_error=math.sqrt(mean_square),
-        pose_sn_db=_readonly(pose_sn),
-        margin_db=_readonly(pose_sn - target.sn_db),
+        pose_sn_db=readonly(pose_sn),
+        margin_db=readonly(pose_sn - target.sn_db),
         limiting_pose=limiting,
         constraint_active=bool(active),
         best_sn_db=best_sn,
-        widening_limits=_readonly(limits),
+        widening_limits=readonly(limits),
         widenable=widenable,
         no_effect=no_effect,
-        contribution=_readonly(contribution),
+        contribution=readonly(contribution),
         pareto=front,
         evaluated=int(evaluated),
         converged=bool(converged),

@@ -17,6 +17,7 @@ import concurrent.futures
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -25,6 +26,7 @@ from robotol.analysis.sensitivity import RankAgreement, SobolIndices, anova_impo
 from robotol.design.factors import ToleranceCases, ToleranceFactor
 from robotol.design.inner import InnerDesign
 from robotol.design.noise import NoisePlan
+from robotol.display import Displayed, frame_from_columns, freeze_arrays
 from robotol.errors import RobotolError
 from robotol.evaluate.montecarlo import montecarlo_estimate
 from robotol.evaluate.poses import NominalPoses
@@ -83,8 +85,8 @@ class OptimizationSettings:
     sobol_seed: int = 0
 
 
-@dataclass(frozen=True)
-class MonteCarloConfirmation:
+@dataclass(frozen=True, repr=False)
+class MonteCarloConfirmation(Displayed):
     """The Monte Carlo S/N at the chosen tolerances.
 
     Attributes
@@ -115,9 +117,32 @@ class MonteCarloConfirmation:
     seed: int
     meets_target: bool
 
+    def __post_init__(self) -> None:
+        freeze_arrays(self)
 
-@dataclass(frozen=True)
-class OptimizationResult:
+    def _summary_lines(self) -> list[str]:
+        verdict = "meets" if self.meets_target else "misses"
+        return [
+            f"MonteCarloConfirmation: S/N {self.sn_db:.4g} dB, RMS error {self.rms_error:.4g} ({verdict} the target)",
+            f"  {self.samples} samples per pose, seed {self.seed}, {self.evaluations} evaluations; to_frame() per pose",
+        ]
+
+    def to_frame(self) -> Any:
+        """One row per pose: ``pose_index`` (0-based), ``sn``, ``sn_low``, ``sn_high`` (dB)."""
+        return frame_from_columns(
+            "MonteCarloConfirmation.to_frame",
+            {
+                "pose_index": np.arange(self.pose_sn_db.shape[0]),
+                "sn": self.pose_sn_db,
+                "sn_low": self.pose_sn_low,
+                "sn_high": self.pose_sn_high,
+            },
+            {"sn": "dB", "sn_low": "dB", "sn_high": "dB"},
+        )
+
+
+@dataclass(frozen=True, repr=False)
+class OptimizationResult(Displayed):
     """Allocation, confirmation and cross-check of one study.
 
     Attributes
@@ -177,6 +202,51 @@ class OptimizationResult:
     def tolerance_units(self) -> dict[str, str]:
         """The user unit of each factor's tolerance: ``"deg"`` for angles, the robot's length unit otherwise."""
         return {factor.parameter: ("deg" if factor.is_angle else self.length_unit) for factor in self.factors}
+
+    def _summary_lines(self) -> list[str]:
+        allocation = self.allocation
+        target = allocation.target
+        lines = [
+            f"OptimizationResult: {'feasible' if self.feasible else 'infeasible'}, cost {allocation.cost:.4g} "
+            f"({allocation.method}, {allocation.evaluated} sets evaluated); target {target.kind} = "
+            f"{target.value:g} ({target.aggregate} over {len(self.pose_names)} poses)"
+        ]
+        units = self.tolerance_units
+        for factor, (parameter, value) in zip(self.factors, self.user_tolerances.items(), strict=True):
+            lines.append(f"  {factor.name}: {value:.4g} {units[parameter]}")
+        lines.append(
+            f"  {allocation.response} S/N (first order) {allocation.sn_db:.4g} dB, RMS error "
+            f"{allocation.rms_error:.4g} {allocation.unit}"
+        )
+        if self.confirmation is not None:
+            lines.append(
+                f"  Monte Carlo: {self.confirmation.sn_db:.4g} dB ({self.confirmation.samples} samples per pose)"
+            )
+        if self.yield_allocation is not None:
+            lines.append(f"  first-order yield {100 * self.yield_allocation.first_order_yield:.3f} %")
+        if self.ranking is not None:
+            lines.append(f"  Sobol against ANOVA ranking: Kendall tau {self.ranking.tau:.3g}")
+        lines.append("  .allocation (.pareto), .confirmation, .sobol; to_frame() per factor")
+        return lines
+
+    def to_frame(self) -> Any:
+        """One row per factor: ``factor`` (display name), ``parameter``, ``tolerance`` and ``widening_limit`` (in
+        the row's ``unit``: degrees for angles, the robot's length unit), ``contribution`` (fraction of the
+        limiting or pooled mean square), ``widenable`` (bool) and, with Sobol indices, ``sobol_total``."""
+        allocation = self.allocation
+        units = self.tolerance_units
+        columns: dict[str, Any] = {
+            "factor": [factor.name for factor in self.factors],
+            "parameter": [factor.parameter for factor in self.factors],
+            "tolerance": list(self.user_tolerances.values()),
+            "widening_limit": list(self.in_user_units(allocation.widening_limits).values()),
+            "unit": [units[factor.parameter] for factor in self.factors],
+            "contribution": allocation.contribution,
+            "widenable": [factor.parameter in allocation.widenable for factor in self.factors],
+        }
+        if self.sobol is not None:
+            columns["sobol_total"] = self.sobol.total_mean
+        return frame_from_columns("OptimizationResult.to_frame", columns, {"contribution": "fraction"})
 
 
 def _aggregate(mean_square: np.ndarray, aggregate: str) -> np.ndarray:

@@ -27,11 +27,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Literal, get_args
+from typing import Any, Literal, get_args
 
 import numpy as np
 
 from robotol.design.factors import ToleranceCases, parameter_flat_indices
+from robotol.display import Displayed, frame_from_columns, freeze_arrays
 from robotol.errors import RobotolError
 from robotol.evaluate.analytic import response_jacobian
 from robotol.evaluate.analytic_yield import quadratic_form_out_of_spec
@@ -78,6 +79,7 @@ class YieldTarget:
             raise RobotolError(f"the yield limit must be finite and > 0; got {self.limit!r}")
         if self.reading not in YIELD_READINGS:
             raise RobotolError(f"unknown yield reading {self.reading!r}; valid: {', '.join(YIELD_READINGS)}")
+        freeze_arrays(self)
 
     def criterion(self, out_of_spec: np.ndarray) -> np.ndarray:
         """The first-order yield the target is judged on, from per-pose out-of-spec probabilities (..., P)."""
@@ -113,8 +115,8 @@ def first_order_yields(
     return out_of_spec
 
 
-@dataclass(frozen=True, eq=False)
-class YieldAllocation:
+@dataclass(frozen=True, eq=False, repr=False)
+class YieldAllocation(Displayed):
     """The result of :func:`allocate_for_yield`.
 
     Attributes
@@ -144,6 +146,33 @@ class YieldAllocation:
     best_yield: float
     rms_ceiling: float
     allocations: int
+
+    def __post_init__(self) -> None:
+        freeze_arrays(self)
+
+    def _summary_lines(self) -> list[str]:
+        target = self.target
+        verdict = "meets" if self.feasible else "cannot meet"
+        return [
+            f"YieldAllocation: {verdict} yield >= {100 * target.min_yield:g} % within {target.limit:g} "
+            f"({target.reading}) at cost {self.allocation.cost:.4g}",
+            f"  first-order yield {100 * self.first_order_yield:.3f} % (best achievable {100 * self.best_yield:.3f} "
+            f"%), RMS ceiling {self.rms_ceiling:.4g} {self.allocation.unit}, {self.allocations} allocations solved",
+            "  .allocation for the tolerances; to_frame() per pose",
+        ]
+
+    def to_frame(self) -> Any:
+        """One row per pose: ``pose_index`` (0-based), ``spec_pose`` (bool: the target applies there),
+        ``first_order_yield`` (fraction)."""
+        return frame_from_columns(
+            "YieldAllocation.to_frame",
+            {
+                "pose_index": np.arange(self.pose_yield.shape[0]),
+                "spec_pose": self.target.spec_poses,
+                "first_order_yield": self.pose_yield,
+            },
+            {"first_order_yield": "fraction"},
+        )
 
 
 def allocate_for_yield(
@@ -227,8 +256,8 @@ def allocate_for_yield(
     )
 
 
-@dataclass(frozen=True, eq=False)
-class YieldConfirmation:
+@dataclass(frozen=True, eq=False, repr=False)
+class YieldConfirmation(Displayed):
     """The Monte Carlo yield at the chosen tolerances.
 
     Attributes
@@ -252,6 +281,25 @@ class YieldConfirmation:
     samples: int
     confidence: float
     status: str
+
+    def __post_init__(self) -> None:
+        freeze_arrays(self)
+
+    def _summary_lines(self) -> list[str]:
+        return [
+            f"YieldConfirmation ({self.status}): Monte Carlo yield {100 * self.yield_fraction:.3f} %, "
+            f"{self.confidence:.0%} interval {100 * self.yield_low:.3f} .. {100 * self.yield_high:.3f} % "
+            f"({self.samples} robots)",
+            f"  within the limit at every spec pose at once: {100 * self.every_pose_yield:.3f} %",
+        ]
+
+    def to_frame(self) -> Any:
+        """One row per pose: ``pose_index`` (0-based), ``yield`` (fraction of the robots within the limit)."""
+        return frame_from_columns(
+            "YieldConfirmation.to_frame",
+            {"pose_index": np.arange(self.pose_yield.shape[0]), "yield": self.pose_yield},
+            {"yield": "fraction"},
+        )
 
 
 def confirm_yield(

@@ -12,11 +12,13 @@ from __future__ import annotations
 import os
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
 from robotol._version import __version__
 from robotol.design.iso_cube import CubePoses, TestCube, largest_reachable_cube, solve_cube_poses
+from robotol.display import Displayed, frame_from_columns, freeze_arrays
 from robotol.errors import RobotolError, StudyFileError
 from robotol.evaluate.iso9283 import (
     Iso9283Statistics,
@@ -56,6 +58,9 @@ class Iso9283Plan:
     ap_limit: float | None
     rp_limit: float | None
     display_unit: str
+
+    def __post_init__(self) -> None:
+        freeze_arrays(self)
 
 
 def _distribution(config: StudyConfig, section: Iso9283Section) -> tuple[str, float]:
@@ -115,8 +120,8 @@ def iso9283_plan(resolved: ResolvedStudy) -> Iso9283Plan:
     )
 
 
-@dataclass(frozen=True, eq=False)
-class Iso9283StudyResult:
+@dataclass(frozen=True, eq=False, repr=False)
+class Iso9283StudyResult(Displayed):
     """The ISO 9283 prediction of a study.
 
     Attributes
@@ -147,6 +152,41 @@ class Iso9283StudyResult:
     def config(self) -> StudyConfig:
         """The study's validated configuration."""
         return self.plan.resolved.study.config
+
+    def _summary_lines(self) -> list[str]:
+        robot = self.robot
+        statistics = self.statistics
+        lines = [
+            f"Iso9283StudyResult {self.config.study.name!r}: robot {robot.name} ({robot.length_unit}), "
+            f"{self.units.robots} robots x {len(self.pose_names)} poses ({', '.join(self.pose_names)}), "
+            f"{self.units.cycles} cycles"
+        ]
+        for name, limit, within in (
+            ("AP", statistics.ap_limit, statistics.ap_within_all),
+            ("RP", statistics.rp_limit, statistics.rp_within_all),
+        ):
+            if limit is not None and within is not None:
+                lines.append(
+                    f"  {100 * within:.1f} % of robots meet {name} <= {limit:g} {robot.length_unit} at every pose"
+                )
+        if statistics.both_within_all is not None:
+            lines.append(f"  {100 * statistics.both_within_all:.1f} % meet both")
+        worst = int(np.argmax(statistics.ap_mean))
+        lines.append(
+            f"  worst pose {self.pose_names[worst]}: AP mean {statistics.ap_mean[worst]:.4g}, RP mean "
+            f"{statistics.rp_mean[worst]:.4g} {robot.length_unit}"
+        )
+        lines.append("  .statistics, .units (per robot); to_frame() per pose; robotol.report for the report")
+        return lines
+
+    def to_frame(self) -> Any:
+        """One row per evaluated pose: ``pose`` (name), then :meth:`Iso9283Statistics.to_frame`'s columns (AP, RP
+        mean, quantiles and maximum in the robot's length unit; ``ap_within``, ``rp_within`` fractions)."""
+        columns = {"pose": self.pose_names, **self.statistics.frame_columns()}
+        unit = self.robot.length_unit
+        units = {name: unit for name in columns if name.startswith(("ap_", "rp_")) and "within" not in name}
+        units.update({name: "fraction" for name in ("ap_within", "rp_within") if name in columns})
+        return frame_from_columns("Iso9283StudyResult.to_frame", columns, units)
 
 
 def run_iso9283(

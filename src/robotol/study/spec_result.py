@@ -26,6 +26,7 @@ from typing import Any
 
 import numpy as np
 
+from robotol.display import Displayed, frame_from_columns, require_pandas
 from robotol.evaluate.analytic_yield import AnalyticYield
 from robotol.evaluate.population import PopulationStatistics
 from robotol.study.spec import ResponseLimit
@@ -91,8 +92,8 @@ class SpecCase:
         return counts / self.samples
 
 
-@dataclass(frozen=True)
-class SpecResponse:
+@dataclass(frozen=True, repr=False)
+class SpecResponse(Displayed):
     """One response's limit and every case's yield against it.
 
     Attributes
@@ -138,6 +139,45 @@ class SpecResponse:
     def case_of(self, number: int) -> SpecCase:
         """The case numbered ``number`` (1-based)."""
         return self.cases[number - 1]
+
+    def _summary_lines(self) -> list[str]:
+        poses = ", ".join(self.poses) if len(self.poses) <= 4 else f"{len(self.poses)} poses"
+        lines = [f"SpecResponse {self.response}: limit {self.limit:g} {self.unit} at {poses}, {len(self.cases)} cases"]
+        if self.cases:
+            best, worst = self.best_case(), min(self.cases, key=lambda case: case.yield_fraction)
+            level = f"{self.confidence:.0%}"
+            for word, case in (("best", best), ("worst", worst)):
+                lines.append(
+                    f"  {word} case {case.case}: yield {100 * case.yield_fraction:.2f} % ({level} interval "
+                    f"{100 * case.yield_low:.2f} .. {100 * case.yield_high:.2f} %, {case.samples} robots), "
+                    f"Cpu {case.capability:.3g}"
+                )
+        lines.append("  .cases[i].per_pose, .quantiles; to_frame() for every case")
+        return lines
+
+    def to_frame(self) -> Any:
+        """One row per case: ``case`` (1-based), ``yield``, ``yield_low``, ``yield_high`` (fractions; the
+        Clopper-Pearson interval at ``confidence``), ``ppm_out``, ``first_order_yield`` (the lowest per-pose
+        first-order yield, a fraction), ``samples``, ``worst_pose_q<level>`` per quantile level and
+        ``worst_pose_max`` (the spec's ``unit``), ``capability`` (Cpu)."""
+        columns: dict[str, Any] = {
+            "case": [case.case for case in self.cases],
+            "yield": [case.yield_fraction for case in self.cases],
+            "yield_low": [case.yield_low for case in self.cases],
+            "yield_high": [case.yield_high for case in self.cases],
+            "ppm_out": [case.ppm_out for case in self.cases],
+            "first_order_yield": [case.analytic_worst_pose_yield for case in self.cases],
+            "samples": [case.samples for case in self.cases],
+        }
+        units = {"ppm_out": "ppm"}
+        for index, key in enumerate(self.quantile_keys()):
+            columns[f"worst_pose_q{key}"] = [case.worst_pose_quantiles[index] for case in self.cases]
+            units[f"worst_pose_q{key}"] = self.unit
+        columns["worst_pose_max"] = [case.worst_pose_maximum for case in self.cases]
+        units["worst_pose_max"] = self.unit
+        columns["capability"] = [case.capability for case in self.cases]
+        units.update({name: "fraction" for name in ("yield", "yield_low", "yield_high", "first_order_yield")})
+        return frame_from_columns("SpecResponse.to_frame", columns, units)
 
     def to_json_data(self) -> dict[str, Any]:
         keys = self.quantile_keys()
@@ -252,11 +292,50 @@ class SpecResponse:
         )
 
 
-@dataclass(frozen=True)
-class SpecResult:
+@dataclass(frozen=True, repr=False)
+class SpecResult(Displayed):
     """The yield against ``[spec]`` of every response with a limit, in the order position, orientation."""
 
     responses: tuple[SpecResponse, ...]
+
+    def _summary_lines(self) -> list[str]:
+        lines = [f"SpecResult: {', '.join(item.response for item in self.responses) or 'no responses'}"]
+        for item in self.responses:
+            if item.cases:
+                best = item.best_case()
+                lines.append(
+                    f"  {item.response}: limit {item.limit:g} {item.unit}; best case {best.case} yield "
+                    f"{100 * best.yield_fraction:.2f} %"
+                )
+        lines.append("  .response(name) for one response; to_frame() for every case")
+        return lines
+
+    def to_frame(self) -> Any:
+        """:meth:`SpecResponse.to_frame` of every response, one under the other, with a ``response`` column first
+        and ``limit`` and ``unit`` columns (the quantile columns are in the row's ``unit``)."""
+        pandas = require_pandas("SpecResult.to_frame")
+        frames = []
+        units: dict[str, str] = {}
+        for item in self.responses:
+            frame = item.to_frame()
+            units.update(frame.attrs["units"])
+            frame.insert(0, "response", item.response)
+            frame.insert(1, "limit", item.limit)
+            frame.insert(2, "unit", item.unit)
+            frames.append(frame)
+        if not frames:
+            return frame_from_columns("SpecResult.to_frame", {"response": []}, {})
+        combined = pandas.concat(frames, ignore_index=True)
+        spec_units = {item.unit for item in self.responses}
+        if len(spec_units) == 1:
+            combined.attrs["units"] = units | {"limit": next(iter(spec_units))}
+        else:
+            # Each response's limit and quantiles are in its own unit: the unit column says which.
+            combined.attrs["units"] = {
+                name: ("the row's unit column" if unit not in ("ppm", "fraction") else unit)
+                for name, unit in units.items()
+            } | {"limit": "the row's unit column"}
+        return combined
 
     def response(self, name: str) -> SpecResponse | None:
         """The response's spec result, or ``None`` when it has no limit."""

@@ -19,14 +19,16 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
 from robotol.analysis import response_table
+from robotol.display import Displayed, frame_from_columns, freeze_arrays
 
 
-@dataclass(frozen=True, eq=False)
-class PoseSetSummary:
+@dataclass(frozen=True, eq=False, repr=False)
+class PoseSetSummary(Displayed):
     """One generated pose set, as the results keep it.
 
     Attributes
@@ -68,6 +70,33 @@ class PoseSetSummary:
     unreachable_names: tuple[str, ...]
     unreachable_positions: np.ndarray
     unreachable_reasons: tuple[str, ...]
+
+    def __post_init__(self) -> None:
+        freeze_arrays(self)
+
+    def _summary_lines(self) -> list[str]:
+        lines = [
+            f"PoseSetSummary {self.prefix!r}: {self.method} in {self.space} space, {len(self.names)} of "
+            f"{self.generated} poses kept"
+        ]
+        for axis, (name, unit) in enumerate(zip(self.axis_names, self.axis_units, strict=True)):
+            lines.append(f"  {name}: {self.lower[axis]:.6g} .. {self.upper[axis]:.6g} {unit}")
+        if self.unreachable_names:
+            lines.append(f"  {len(self.unreachable_names)} unreachable (unreachable_names, unreachable_reasons)")
+        return lines
+
+    def to_frame(self) -> Any:
+        """One row per kept pose: ``pose`` (name), one column per axis (named as ``axis_names``, in
+        ``axis_units``) and, for a Cartesian set, ``weight`` (the volume it stands for, length unit cubed)."""
+        columns: dict[str, Any] = {"pose": self.names}
+        units: dict[str, str] = {}
+        for axis, (name, unit) in enumerate(zip(self.axis_names, self.axis_units, strict=True)):
+            columns[name] = self.coordinates[:, axis]
+            units[name] = unit
+        if self.weights is not None:
+            columns["weight"] = self.weights
+            units["weight"] = "length unit^3"
+        return frame_from_columns("PoseSetSummary.to_frame", columns, units)
 
 
 @dataclass(frozen=True)
@@ -124,8 +153,8 @@ class WorkspaceRegion:
     ranking: FactorRanking
 
 
-@dataclass(frozen=True, eq=False)
-class WorkspaceResponse:
+@dataclass(frozen=True, eq=False, repr=False)
+class WorkspaceResponse(Displayed):
     """The workspace view of one response.
 
     Attributes
@@ -179,13 +208,67 @@ class WorkspaceResponse:
         candidates = (self.ranking_worst_pose, *(region.ranking for region in self.regions))
         return tuple(item for item in candidates if item.factors != self.ranking_mean.factors)
 
+    def __post_init__(self) -> None:
+        freeze_arrays(self)
 
-@dataclass(frozen=True, eq=False)
-class WorkspaceSummary:
+    def _summary_lines(self) -> list[str]:
+        lines = [
+            f"WorkspaceResponse {self.response} ({self.estimator} S/N at case {self.case + 1}): "
+            f"{len(self.pose_names)} poses"
+        ]
+        if self.threshold_db is not None and self.share_poses is not None:
+            lines.append(f"  {100 * self.share_poses:.1f} % of the poses at or above {self.threshold_db:g} dB")
+        worst = self.pose_names.index(self.worst_pose)
+        lines.append(f"  worst pose {self.worst_pose}: {self.sn[worst]:.3f} dB (RMS {self.rms[worst]:.4g} {self.unit})")
+        if self.regions:
+            region = self.regions[self.worst_region]
+            lines.append(f"  worst region {region.pose_set}: {region.label} (mean {region.mean_sn:.3f} dB)")
+        lines.append(f"  factor ranking (mean): {' > '.join(self.ranking_mean.factors)}")
+        if not self.rankings_agree:
+            lines.append(f"  {len(self.disagreements())} rankings differ (disagreements())")
+        return lines
+
+    def to_frame(self) -> Any:
+        """One row per generated pose: ``pose``, ``pose_set`` (its prefix), ``sn`` (dB), ``rms_error`` (the
+        response's unit)."""
+        return frame_from_columns(
+            "WorkspaceResponse.to_frame",
+            {"pose": self.pose_names, "pose_set": self.pose_sets, "sn": self.sn, "rms_error": self.rms},
+            {"sn": "dB", "rms_error": self.unit},
+        )
+
+
+@dataclass(frozen=True, eq=False, repr=False)
+class WorkspaceSummary(Displayed):
     """The pose sets and the workspace view of each response."""
 
     pose_sets: tuple[PoseSetSummary, ...]
     responses: tuple[WorkspaceResponse, ...]
+
+    def _summary_lines(self) -> list[str]:
+        sets = ", ".join(f"{item.prefix} ({len(item.names)})" for item in self.pose_sets)
+        lines = [f"WorkspaceSummary: pose sets {sets}"]
+        for item in self.responses:
+            share = "" if item.share_poses is None else f"{100 * item.share_poses:.1f} % at or above "
+            threshold = "" if item.threshold_db is None else f"{item.threshold_db:g} dB, "
+            lines.append(f"  {item.response}: {share}{threshold}worst pose {item.worst_pose}")
+        lines.append("  .response(name) for the per-pose view; to_frame() for every pose")
+        return lines
+
+    def to_frame(self) -> Any:
+        """One row per response and generated pose: ``response``, then :meth:`WorkspaceResponse.to_frame`'s
+        columns (``rms_error`` in the row's ``unit``)."""
+        columns: dict[str, list[Any]] = {name: [] for name in ("response", "pose", "pose_set", "sn", "rms_error")}
+        columns["unit"] = []
+        for item in self.responses:
+            count = len(item.pose_names)
+            columns["response"] += [item.response] * count
+            columns["pose"] += list(item.pose_names)
+            columns["pose_set"] += list(item.pose_sets)
+            columns["sn"] += item.sn.tolist()
+            columns["rms_error"] += item.rms.tolist()
+            columns["unit"] += [item.unit] * count
+        return frame_from_columns("WorkspaceSummary.to_frame", columns, {"sn": "dB"})
 
     def response(self, name: str) -> WorkspaceResponse:
         """The view of response ``name``."""
