@@ -19,10 +19,12 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
 from robotol.design.factors import parameter_flat_indices
+from robotol.display import Displayed, frame_from_columns
 from robotol.evaluate.poses import NominalPoses
 from robotol.evaluate.responses import check_response
 from robotol.kinematics import parameter_jacobian
@@ -31,8 +33,8 @@ RANK_TOLERANCE = 1e-9
 """Relative size below which a column norm, or a singular value of the scaled columns, counts as zero."""
 
 
-@dataclass(frozen=True)
-class Identifiability:
+@dataclass(frozen=True, repr=False)
+class Identifiability(Displayed):
     """Which toleranced parameters have no first-order effect, and which are redundant.
 
     Attributes
@@ -73,6 +75,27 @@ class Identifiability:
         """Every parameter with no effect or redundant, in ``parameters`` order."""
         marked = set(self.no_effect) | {name for group in self.redundant for name in group}
         return tuple(name for name in self.parameters if name in marked)
+
+    def _summary_lines(self) -> list[str]:
+        title = (
+            f"Identifiability of {len(self.parameters)} parameters over {self.equations} equations "
+            f"({' and '.join(self.responses)}): rank {self.rank}"
+        )
+        return [title, *(f"  {line}" for line in self.lines())] if self.flagged else [title, "  all identifiable"]
+
+    def to_frame(self) -> Any:
+        """One row per parameter: ``parameter``, ``no_effect`` (bool), ``redundant_group`` (1-based index into
+        ``redundant``, 0 when in none)."""
+        group = {name: index + 1 for index, members in enumerate(self.redundant) for name in members}
+        return frame_from_columns(
+            "Identifiability.to_frame",
+            {
+                "parameter": self.parameters,
+                "no_effect": [name in self.no_effect for name in self.parameters],
+                "redundant_group": [group.get(name, 0) for name in self.parameters],
+            },
+            {},
+        )
 
     def lines(self, labels: Mapping[str, str] | None = None) -> list[str]:
         """One plain sentence per finding (empty when every parameter is identifiable); ``labels`` gives a display

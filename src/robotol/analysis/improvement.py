@@ -12,15 +12,17 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
 from robotol.analysis._design import level_counts, level_table_array
+from robotol.display import Displayed, frame_from_columns, freeze_arrays
 from robotol.errors import DesignError
 
 
-@dataclass(frozen=True)
-class Improvement:
+@dataclass(frozen=True, repr=False)
+class Improvement(Displayed):
     """Improvement of every case over one reference case.
 
     Attributes
@@ -35,6 +37,32 @@ class Improvement:
     sn: np.ndarray
     paper_percent: np.ndarray
     rms_reduction_percent: np.ndarray
+
+    def __post_init__(self) -> None:
+        freeze_arrays(self)
+
+    def _summary_lines(self) -> list[str]:
+        best = int(np.argmax(self.rms_reduction_percent))
+        return [
+            f"Improvement over case {self.reference + 1} ({self.sn[self.reference]:.4f} dB) of "
+            f"{self.sn.shape[0]} cases",
+            f"  best case {best + 1}: S/N {self.sn[best]:.4f} dB, RMS error {self.rms_reduction_percent[best]:.1f} % "
+            "lower; to_frame() for every case",
+        ]
+
+    def to_frame(self) -> Any:
+        """One row per case: ``case`` (1-based), ``sn`` (dB), ``rms_reduction`` (%), ``db_ratio`` (%, the paper's
+        ratio of dB values)."""
+        return frame_from_columns(
+            "Improvement.to_frame",
+            {
+                "case": np.arange(1, self.sn.shape[0] + 1),
+                "sn": self.sn,
+                "rms_reduction": self.rms_reduction_percent,
+                "db_ratio": self.paper_percent,
+            },
+            {"sn": "dB", "rms_reduction": "%", "db_ratio": "%"},
+        )
 
 
 def rms_from_sn(sn: np.ndarray | float) -> np.ndarray:

@@ -13,16 +13,18 @@ from __future__ import annotations
 import itertools
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
 from robotol.analysis._design import checked_factor_names, level_counts, level_table_array, run_values
 from robotol.analysis.terms import parse_term, term_name
+from robotol.display import Displayed, frame_from_columns, freeze_arrays
 from robotol.errors import DesignError
 
 
-@dataclass(frozen=True)
-class Prediction:
+@dataclass(frozen=True, repr=False)
+class Prediction(Displayed):
     """Predicted and observed values at ``m`` level settings.
 
     Attributes
@@ -39,6 +41,26 @@ class Prediction:
     predicted: np.ndarray
     observed: np.ndarray
     observed_runs: np.ndarray
+
+    def __post_init__(self) -> None:
+        freeze_arrays(self)
+
+    def _summary_lines(self) -> list[str]:
+        lines = [f"Prediction from {', '.join(self.terms) or 'the grand mean'} at {self.predicted.shape[0]} settings"]
+        for index in range(min(self.predicted.shape[0], 5)):
+            levels = ", ".join(str(int(level) + 1) for level in self.settings[index])
+            observed = "none observed" if np.isnan(self.observed[index]) else f"observed {self.observed[index]:.4f}"
+            lines.append(f"  levels {levels}: predicted {self.predicted[index]:.4f}, {observed}")
+        return lines
+
+    def to_frame(self) -> Any:
+        """One row per setting: ``level1`` ... ``levelF`` (1-based levels), ``predicted``, ``observed`` (NaN where
+        the design has no run there; the analysed quantity's unit, dB for an S/N), ``observed_runs``."""
+        columns: dict[str, Any] = {}
+        for factor in range(self.settings.shape[1]):
+            columns[f"level{factor + 1}"] = self.settings[:, factor] + 1
+        columns.update({"predicted": self.predicted, "observed": self.observed, "observed_runs": self.observed_runs})
+        return frame_from_columns("Prediction.to_frame", columns, {})
 
 
 def predict(

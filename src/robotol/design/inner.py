@@ -18,6 +18,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -25,11 +26,12 @@ from robotol.design.arrays import OrthogonalArray
 from robotol.design.catalogue import get_array
 from robotol.design.factorial import full_factorial
 from robotol.design.factors import ToleranceFactor
+from robotol.display import Displayed, frame_from_columns
 from robotol.errors import DesignError
 
 
-@dataclass(frozen=True)
-class InnerDesign:
+@dataclass(frozen=True, repr=False)
+class InnerDesign(Displayed):
     """The inner (control) design: one row per tolerance case.
 
     Attributes
@@ -71,6 +73,25 @@ class InnerDesign:
     def one_based_columns(self) -> tuple[int, ...]:
         """The column assignment as printed (1-based)."""
         return tuple(column + 1 for column in self.columns)
+
+    def _summary_lines(self) -> list[str]:
+        lines = [f"InnerDesign: {self.array.name}, {self.cases} cases of {len(self.factors)} factors"]
+        for factor, column in zip(self.factors, self.one_based_columns, strict=True):
+            values = ", ".join(f"{value:.4g}" for value in factor.tolerances)
+            unit = "rad" if factor.is_angle else "length unit"
+            lines.append(f"  {factor.name} ({factor.parameter}) column {column}: {values} {unit}")
+        return lines
+
+    def to_frame(self) -> Any:
+        """One row per case: ``case`` (1-based), then one column per factor, named by its display name: the
+        case's tolerance (radians for angles, the length unit)."""
+        columns: dict[str, Any] = {"case": np.arange(1, self.cases + 1)}
+        units: dict[str, str] = {}
+        for index, factor in enumerate(self.factors):
+            columns[factor.name] = self.tolerances[:, index]
+            if factor.is_angle:
+                units[factor.name] = "rad"
+        return frame_from_columns("InnerDesign.to_frame", columns, units)
 
 
 def _check_factors(factors: Sequence[ToleranceFactor]) -> tuple[ToleranceFactor, ...]:

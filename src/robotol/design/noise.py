@@ -25,11 +25,13 @@ from __future__ import annotations
 import itertools
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
 from robotol.design.arrays import OrthogonalArray, parse_name
 from robotol.design.catalogue import catalogue_names, get_array
+from robotol.display import Displayed, frame_from_columns
 from robotol.errors import DesignError, UnknownNameError
 
 NOISE_LEVELS: tuple[int, ...] = (2, 3)
@@ -37,8 +39,8 @@ _STRENGTH_CAP = {2: 4, 3: 3}
 _MULTIPLIERS = {2: np.array([-1.0, 1.0]), 3: np.array([-1.0, 0.0, 1.0])}
 
 
-@dataclass(frozen=True)
-class NoisePlan:
+@dataclass(frozen=True, repr=False)
+class NoisePlan(Displayed):
     """The outer (noise) array of a crossed experiment.
 
     Attributes
@@ -62,6 +64,21 @@ class NoisePlan:
     def runs(self) -> int:
         """Number of outer runs."""
         return int(self.multipliers.shape[0])
+
+    def _summary_lines(self) -> list[str]:
+        columns = ", ".join(str(column + 1) for column in self.columns)
+        return [
+            f"NoisePlan: {self.array.name}, {self.runs} runs of {self.factors} noise factors, {self.levels} levels",
+            f"  columns {columns} (1-based); .multipliers (runs x factors) of -1, 0, +1",
+        ]
+
+    def to_frame(self) -> Any:
+        """One row per run: ``run`` (1-based), ``factor1`` ... ``factorF`` (the multiplier -1, 0 or +1 of each
+        factor's tolerance)."""
+        columns: dict[str, Any] = {"run": np.arange(1, self.runs + 1)}
+        for factor in range(self.factors):
+            columns[f"factor{factor + 1}"] = self.multipliers[:, factor]
+        return frame_from_columns("NoisePlan.to_frame", columns, {})
 
     @property
     def factors(self) -> int:

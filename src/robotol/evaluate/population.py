@@ -32,10 +32,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from scipy import special
 
+from robotol.display import Displayed, frame_from_columns, freeze_arrays
 from robotol.errors import RobotolError
 
 QUANTILE_LEVELS: tuple[float, ...] = (0.5, 0.9, 0.95, 0.99, 0.9973)
@@ -398,8 +400,8 @@ def _exact_quantiles(errors: np.ndarray) -> np.ndarray:
     return np.moveaxis(np.quantile(errors, QUANTILE_LEVELS, axis=-1, method="inverted_cdf"), 0, -1)
 
 
-@dataclass(frozen=True, eq=False)
-class PopulationStatistics:
+@dataclass(frozen=True, eq=False, repr=False)
+class PopulationStatistics(Displayed):
     """Yield, quantiles, histograms and capability of a sampled population against an upper limit.
 
     Attributes
@@ -461,6 +463,38 @@ class PopulationStatistics:
     capability: np.ndarray
     capability_pose: np.ndarray
     counts: PopulationCounts
+
+    def __post_init__(self) -> None:
+        freeze_arrays(self)
+
+    def _summary_lines(self) -> list[str]:
+        cases = self.yield_all.shape[0]
+        best = int(np.argmax(self.yield_all))
+        return [
+            f"PopulationStatistics against limit {self.limit:g}: {cases} cases x {self.samples} robots, "
+            f"{int(np.sum(self.spec_poses))} spec poses",
+            f"  best case {best + 1}: yield {100 * self.yield_all[best]:.2f} % ({self.confidence:.0%} interval "
+            f"{100 * self.yield_all_low[best]:.2f} .. {100 * self.yield_all_high[best]:.2f} %), Cpu "
+            f"{self.capability[best]:.3g}; to_frame() for every case",
+        ]
+
+    def to_frame(self) -> Any:
+        """One row per case: ``case`` (1-based), ``yield``, ``yield_low``, ``yield_high`` (fractions within the
+        limit at every spec pose at once), ``ppm_out``, ``worst_pose_q<level>`` per quantile level and
+        ``worst_pose_max`` (the response's unit), ``capability`` (Cpu)."""
+        columns: dict[str, Any] = {
+            "case": np.arange(1, self.yield_all.shape[0] + 1),
+            "yield": self.yield_all,
+            "yield_low": self.yield_all_low,
+            "yield_high": self.yield_all_high,
+            "ppm_out": self.ppm_out,
+        }
+        for index, level in enumerate(self.quantile_levels):
+            columns[f"worst_pose_q{level:g}"] = self.worst_quantiles[:, index]
+        columns["worst_pose_max"] = self.worst_maximum
+        columns["capability"] = self.capability
+        units = {name: "fraction" for name in ("yield", "yield_low", "yield_high")} | {"ppm_out": "ppm"}
+        return frame_from_columns("PopulationStatistics.to_frame", columns, units)
 
 
 def population_statistics(

@@ -18,15 +18,17 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
+from robotol.display import Displayed, frame_from_columns
 from robotol.errors import KinematicsError, UnreachablePoseError
 from robotol.kinematics import forward_kinematics, inverse_kinematics
 
 
-@dataclass(frozen=True)
-class NominalPoses:
+@dataclass(frozen=True, repr=False)
+class NominalPoses(Displayed):
     """Nominal configurations and their error-free end-effector poses.
 
     Attributes
@@ -50,6 +52,25 @@ class NominalPoses:
     def count(self) -> int:
         """Number of poses P."""
         return int(self.joints.shape[0])
+
+    def _summary_lines(self) -> list[str]:
+        lines = [f"NominalPoses: {self.count} pose{'s' if self.count != 1 else ''} of {self.joints.shape[1]} joints"]
+        for index in range(min(self.count, 8)):
+            x, y, z = (float(value) for value in self.position[index])
+            lines.append(f"  {self.names[index]}: position {x:.6g}, {y:.6g}, {z:.6g}")
+        if self.count > 8:
+            lines.append(f"  ... and {self.count - 8} more (to_frame() lists them all)")
+        return lines
+
+    def to_frame(self) -> Any:
+        """One row per pose: ``pose`` (name), ``joint1`` ... ``jointN`` (radians for revolute joints, the length
+        unit for prismatic ones), ``x``, ``y``, ``z`` (the robot's length unit)."""
+        columns: dict[str, Any] = {"pose": self.names}
+        for joint in range(self.joints.shape[1]):
+            columns[f"joint{joint + 1}"] = self.joints[:, joint]
+        for axis, name in enumerate(("x", "y", "z")):
+            columns[name] = self.position[:, axis]
+        return frame_from_columns("NominalPoses.to_frame", columns, {})
 
 
 def _names(names: Sequence[str] | None, count: int) -> tuple[str, ...]:

@@ -551,7 +551,8 @@ class StudyResult(Displayed):
         if self.workspace is not None:
             lines.append(f"  workspace: {len(self.workspace.pose_sets)} pose sets (.workspace)")
         if self.identifiability is not None and self.identifiability.flagged:
-            lines.append(f"  not identifiable over these poses: {', '.join(self.identifiability.flagged)}")
+            flagged = ", ".join(self.identifiability.flagged)
+            lines.append(f"  no effect or redundant to first order over these poses: {flagged} (.identifiability)")
         lines.append(
             "  next: .to_frame() (a row per response, estimator and case), .analysis(response).anova, "
             ".estimate(response, estimator), robotol.report.write_study_report(result, directory)"
