@@ -116,7 +116,7 @@ def main() -> None:
     args = parser.parse_args()
 
     robot = load_robot("rhino")
-    inner = full_factorial_design([tolerance_factor(f"theta{i}", [0.05, 0.10]) for i in range(1, 6)])
+    inner = full_factorial_design([tolerance_factor(f"theta{i}", [0.05, 0.10], degrees=True) for i in range(1, 6)])
     poses = joint_poses(robot, [22.881, 70.350, 100.075, -228.676, 126.276], degrees=True)
     noise = noise_plan(5, array="L16", columns=[0, 1, 3, 7, 14])
     print(f"python {platform.python_version()}, numpy {np.__version__}, {platform.machine()}")

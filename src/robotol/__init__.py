@@ -1,9 +1,16 @@
 """robotol: tolerance design of robot manipulators by the Taguchi method.
 
-The curated public API is listed in ``__all__``. Names are resolved on first use, so ``import robotol`` (and
-``robotol --version``) stays light; the stage subpackages (``robotol.kinematics``, ``robotol.design``,
-``robotol.evaluate``, ``robotol.analysis``, ``robotol.optimize``, ``robotol.study``, ``robotol.report``) hold
-the full API.
+The curated public API is listed in ``__all__``, one name per concept (docs/python-api.md). Names are resolved on
+first use, so ``import robotol`` (and ``robotol --version``) stays light; the stage subpackages
+(``robotol.kinematics``, ``robotol.design``, ``robotol.evaluate``, ``robotol.analysis``, ``robotol.optimize``,
+``robotol.study``, ``robotol.report``) hold the full API.
+
+Units: the Python API takes angles in radians and lengths in the robot's length unit (``Robot.length_unit``):
+joint values, tolerances, poses and targets alike. Where a function also reads degrees, the keyword
+``degrees=True`` says so (``joint_poses``, ``tolerance_factor``). Study files, the CLI and reports use degrees
+where the key or flag says so (``joints_deg``, ``tolerances_deg``), and a study's result keeps the study file's
+units. Orientation errors (a response, not an input) are in degrees. Every result states its units: a ``unit``
+field, and ``to_frame().attrs["units"]``.
 """
 
 from __future__ import annotations
@@ -31,10 +38,8 @@ _PUBLIC = {
     # designs
     "OrthogonalArray": "robotol.design",
     "get_array": "robotol.design",
-    "full_factorial": "robotol.design",
     "choose_array": "robotol.design",
     "tolerance_factor": "robotol.design",
-    "full_factorial_design": "robotol.design",
     "inner_design": "robotol.design",
     "noise_plan": "robotol.design",
     # estimators

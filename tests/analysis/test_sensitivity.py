@@ -42,7 +42,7 @@ def test_theta5_has_no_effect_on_rhino_position(rhino_sobol):
 
 def test_anova_and_sobol_agree_on_theta4_for_the_rhino_position_study(rhino, rhino_sobol):
     robot, poses = rhino
-    inner = inner_design([tolerance_factor(name, [0.05, 0.10]) for name in JOINTS])
+    inner = inner_design([tolerance_factor(name, [0.05, 0.10], degrees=True) for name in JOINTS])
     estimate = taguchi_estimate(robot, inner, poses, noise=noise_plan(5, array="L16", columns=[0, 1, 3, 7, 14]))
     table = anova(inner.levels, estimate.sn[:, 0], JOINTS, [("theta2", "theta4")])
     agreement = rank_agreement(JOINTS, rhino_sobol.total_mean, anova_importance(table, JOINTS))

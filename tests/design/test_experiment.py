@@ -10,7 +10,7 @@ from robotol.kinematics import load_robot
 
 def test_deviation_sets_put_plus_minus_tolerance_on_the_factors_only():
     robot = load_robot("planar2")
-    factors = [tolerance_factor("a1", [0.015, 0.03]), tolerance_factor("theta2", [0.15, 0.3])]
+    factors = [tolerance_factor("a1", [0.015, 0.03]), tolerance_factor("theta2", [0.15, 0.3], degrees=True)]
     inner = full_factorial_design(factors)
     experiment = crossed_experiment(robot, inner, noise_plan(2, array="L4", columns=[0, 1]))
     # The flat parameter vector: the (2, 4) DH table, then the twelve base and tool parameters.
@@ -32,7 +32,7 @@ def test_deviation_sets_put_plus_minus_tolerance_on_the_factors_only():
 
 def test_automatic_noise_and_mismatches():
     robot = load_robot("rhino")
-    inner = full_factorial_design([tolerance_factor(f"theta{i}", [0.05, 0.1]) for i in range(1, 6)])
+    inner = full_factorial_design([tolerance_factor(f"theta{i}", [0.05, 0.1], degrees=True) for i in range(1, 6)])
     assert crossed_experiment(robot, inner).noise.array.name == "L8(2^7)"
     assert crossed_experiment(robot, inner, noise_plan(5, array="L16", columns=[0, 1, 3, 7, 14])).runs == 512
     with pytest.raises(DesignError, match="5 parameters"):

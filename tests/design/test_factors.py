@@ -29,9 +29,11 @@ def test_bad_parameter_names_list_the_valid_forms(name):
         parse_parameter(name)
 
 
-def test_user_units_degrees_for_angles_length_unit_for_lengths():
-    angle = tolerance_factor("theta2", [0.15, 0.3])
-    length = tolerance_factor("a1", [0.015, 0.03], name="L1")
+def test_radians_by_default_degrees_on_request_lengths_never_converted():
+    assert tolerance_factor("theta2", [0.15, 0.3]).tolerances == (0.15, 0.3)
+    assert tolerance_factor("elbow.yaw_deg", [0.01, 0.02]).tolerances == (0.01, 0.02)
+    angle = tolerance_factor("theta2", [0.15, 0.3], degrees=True)
+    length = tolerance_factor("a1", [0.015, 0.03], name="L1", degrees=True)
     np.testing.assert_allclose(angle.tolerances, np.radians([0.15, 0.3]))
     assert length.tolerances == (0.015, 0.03)
     np.testing.assert_allclose(angle.user_tolerances, (0.15, 0.3))
@@ -62,11 +64,11 @@ def test_factor_constructor_takes_internal_units():
 
 
 def test_tolerance_cases_converts_angle_columns():
-    cases = tolerance_cases(["theta1", "a2"], [[0.1, 0.5], [0.2, 0.6]])
+    cases = tolerance_cases(["theta1", "a2"], [[0.1, 0.5], [0.2, 0.6]], degrees=True)
     np.testing.assert_allclose(cases.tolerances, [[np.radians(0.1), 0.5], [np.radians(0.2), 0.6]])
     assert cases.cases == 2 and not cases.tolerances.flags.writeable
-    single = tolerance_cases(["theta1"], [0.1], user_units=False)
-    assert single.tolerances.shape == (1, 1)
+    single = tolerance_cases(["theta1"], [0.1])
+    assert single.tolerances.shape == (1, 1) and single.tolerances[0, 0] == 0.1  # radians by default
     with pytest.raises(DesignError, match="distinct"):
         ToleranceCases(("theta1", "theta1"), np.ones((1, 2)))
     with pytest.raises(DesignError, match="shape"):

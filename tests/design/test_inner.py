@@ -11,8 +11,8 @@ def _factors():
     return [
         tolerance_factor("a1", [0.015, 0.03], name="L1"),
         tolerance_factor("a2", [0.015, 0.03], name="L2"),
-        tolerance_factor("theta1", [0.15, 0.3]),
-        tolerance_factor("theta2", [0.15, 0.3]),
+        tolerance_factor("theta1", [0.15, 0.3], degrees=True),
+        tolerance_factor("theta2", [0.15, 0.3], degrees=True),
     ]
 
 
@@ -36,7 +36,7 @@ def test_array_with_column_assignment():
 
 
 def test_mixed_levels_use_matching_columns():
-    factors = [tolerance_factor("theta1", [0.1, 0.2]), tolerance_factor("d2", [0.1, 0.2, 0.3])]
+    factors = [tolerance_factor("theta1", [0.1, 0.2], degrees=True), tolerance_factor("d2", [0.1, 0.2, 0.3])]
     design = inner_design(factors, array="L18")
     assert design.array.levels[design.columns[0]] == 2 and design.array.levels[design.columns[1]] == 3
     assert set(np.unique(design.tolerances[:, 1])) == {0.1, 0.2, 0.3}

@@ -28,8 +28,8 @@ def planar():
     factors = [
         tolerance_factor("a1", [0.015, 0.03], name="L1"),
         tolerance_factor("a2", [0.015, 0.03], name="L2"),
-        tolerance_factor("theta1", [0.15, 0.3]),
-        tolerance_factor("theta2", [0.15, 0.3]),
+        tolerance_factor("theta1", [0.15, 0.3], degrees=True),
+        tolerance_factor("theta2", [0.15, 0.3], degrees=True),
     ]
     return (
         robot,
@@ -43,7 +43,7 @@ def planar():
 def rhino():
     """(robot, inner design, poses, noise plan) of the paper's Section 4.2."""
     robot = load_robot("rhino")
-    factors = [tolerance_factor(f"theta{index}", [0.05, 0.10]) for index in range(1, 6)]
+    factors = [tolerance_factor(f"theta{index}", [0.05, 0.10], degrees=True) for index in range(1, 6)]
     poses = joint_poses(robot, RHINO_JOINTS_DEG, degrees=True)
     return robot, full_factorial_design(factors), poses, noise_plan(5, array="L16", columns=[0, 1, 3, 7, 14])
 

@@ -24,8 +24,8 @@ def puma_many_poses():
     factors = [
         tolerance_factor("a2", [0.0001, 0.0002]),
         tolerance_factor("d3", [0.0001, 0.0002]),
-        tolerance_factor("theta2", [0.01, 0.02]),
-        tolerance_factor("alpha3", [0.01, 0.02]),
+        tolerance_factor("theta2", [0.01, 0.02], degrees=True),
+        tolerance_factor("alpha3", [0.01, 0.02], degrees=True),
     ]
     tolerances = np.array([[f.tolerances[level] for f in factors] for level in (0, 1, 0)])
     tolerances[2, 0] = factors[0].tolerances[1]

@@ -67,7 +67,7 @@ def test_common_random_numbers_make_case_differences_exact():
     # sampling noise cancels from the difference, with independent draws it does not.
     robot = load_robot("planar2")
     poses = joint_poses(robot, [30.0, 60.0], degrees=True)
-    cases = tolerance_cases(["a1", "theta1", "theta2"], [[0.01, 0.05, 0.05], [0.02, 0.1, 0.1]])
+    cases = tolerance_cases(["a1", "theta1", "theta2"], [[0.01, 0.05, 0.05], [0.02, 0.1, 0.1]], degrees=True)
     common = montecarlo_estimate(robot, cases, poses, samples=2000, seed=1)
     independent = montecarlo_estimate(robot, cases, poses, samples=2000, seed=1, common_random_numbers=False)
     assert common.sn[0, 0] - common.sn[1, 0] == pytest.approx(20 * np.log10(2), abs=1e-3)

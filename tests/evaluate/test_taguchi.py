@@ -54,7 +54,7 @@ def test_planar_closed_form_for_one_joint_tolerance():
     from robotol.kinematics import load_robot
 
     robot = load_robot("planar2")
-    cases = tolerance_cases(["theta1"], [[0.3], [1.0]])
+    cases = tolerance_cases(["theta1"], [[0.3], [1.0]], degrees=True)
     poses = joint_poses(robot, [[0.0, 0.0], [0.0, 90.0]], degrees=True, names=["straight", "bent"])
     estimate = taguchi_estimate(robot, cases, poses, noise=noise_plan(1, array="L4", columns=[0]))
     radius = np.array([18.0, np.hypot(10.0, 8.0)])

@@ -87,7 +87,9 @@ def test_allocation_equals_brute_force_on_planar2_with_three_grades():
     result = allocate(model, costs, target, method="exhaustive")
 
     combinations = list(itertools.product(*(user_grades[name] for name in parameters)))
-    sn = sn_from_mean_square(analytic_estimate(robot, tolerance_cases(parameters, combinations), poses).mean_square)
+    sn = sn_from_mean_square(
+        analytic_estimate(robot, tolerance_cases(parameters, combinations, degrees=True), poses).mean_square
+    )
     best = None
     for combination, pose_sn in zip(combinations, sn, strict=True):
         if min(pose_sn) >= 22.0:

@@ -22,7 +22,7 @@ DEG = math.pi / 180.0
 def rhino_result():
     robot = load_robot("rhino")
     poses = joint_poses(robot, [[22.881, 70.350, 100.075, -228.676, 126.276]], degrees=True)
-    factors = [tolerance_factor(name, [0.05, 0.10]) for name in JOINTS]
+    factors = [tolerance_factor(name, [0.05, 0.10], degrees=True) for name in JOINTS]
     grades = np.array([0.025, 0.05, 0.1, 0.2]) * DEG
     costs = [FactorCost(name, ReciprocalCost(1.0, 0.1 * DEG), grades, (grades[0], grades[-1])) for name in JOINTS]
     settings = OptimizationSettings(confirmation_samples=20_000, confirmation_seed=3, sobol_samples=1024)

@@ -18,7 +18,7 @@ TABLE4 = Path(__file__).resolve().parents[1] / "data" / "experiment" / "table4_r
 def rhino():
     """(robot, inner design, poses, noise plan) of the paper's Section 4.2."""
     robot = load_robot("rhino")
-    factors = [tolerance_factor(f"theta{index}", [0.05, 0.10]) for index in range(1, 6)]
+    factors = [tolerance_factor(f"theta{index}", [0.05, 0.10], degrees=True) for index in range(1, 6)]
     poses = joint_poses(robot, (22.881, 70.350, 100.075, -228.676, 126.276), degrees=True)
     return robot, full_factorial_design(factors), poses, paper_noise_plan("rhino")
 

@@ -23,7 +23,7 @@ def experiments(draw):
     joints = np.array(draw(st.lists(st.floats(-3.0, 3.0), min_size=10, max_size=10))).reshape(2, 5)
     levels = draw(st.sampled_from([2, 3]))
     return (
-        tolerance_cases(names, values, user_units=False),
+        tolerance_cases(names, values),
         joint_poses(RHINO, joints),
         noise_plan(count, levels=levels),
     )
@@ -63,7 +63,7 @@ def test_two_level_taguchi_and_normal_analytic_agree_for_small_tolerances(experi
     # A strength-2 two-level array makes the outer-run mean of (J delta)^2 equal sum t_f^2 |J_f|^2 exactly; the
     # S/N differ only by the second-order terms of the kinematics.
     cases, poses, _ = experiment_inputs
-    small = tolerance_cases(cases.parameters, cases.tolerances * 1e-3, user_units=False)
+    small = tolerance_cases(cases.parameters, cases.tolerances * 1e-3)
     taguchi = taguchi_estimate(RHINO, small, poses, noise=noise_plan(len(cases.parameters)))
     analytic = analytic_estimate(RHINO, small, poses)
     # Compared as mean squares: a parameter that cannot move the response (theta5 for the tool point) gives 0

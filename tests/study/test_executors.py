@@ -315,7 +315,9 @@ def test_a_urdf_robot_with_base_and_tool_factors_runs_bit_identically_on_any_exe
     joints = np.random.default_rng(5).uniform(-2.0, 2.0, (40, robot.n_joints))
     poses = joint_poses(robot, joints)
     parameters = ["shoulder_lift_joint.offset_deg", "elbow_joint.z", "wrist_1_joint.roll_deg", "base.yaw_deg", "tool.x"]
-    cases = tolerance_cases(parameters, [[0.02, 0.0005, 0.05, 0.01, 0.001], [0.05, 0.0002, 0.02, 0.03, 0.002]])
+    cases = tolerance_cases(
+        parameters, [[0.02, 0.0005, 0.05, 0.01, 0.001], [0.05, 0.0002, 0.02, 0.03, 0.002]], degrees=True
+    )
     common = {"response": response, "orientation_metric": "geodesic"}
     serial_mc = montecarlo_estimate(robot, cases, poses, samples=9000, seed=4, **common)
     serial_tm = taguchi_estimate(robot, cases, poses, **common)

@@ -34,7 +34,7 @@ def _refuse(*arguments, **keywords):
 def test_twenty_factor_full_factorial_placement_is_not_described(monkeypatch):
     monkeypatch.setattr(resolve_module, "describe_placement", _refuse)
     study = study_from_text(_study(20), origin="many.toml", base_directory=".")
-    factors = tuple(tolerance_factor(f"theta{index}", [0.01, 0.02]) for index in range(1, 21))
+    factors = tuple(tolerance_factor(f"theta{index}", [0.01, 0.02], degrees=True) for index in range(1, 21))
     # The placement only needs the design's array and columns: a stand-in spares building 2^20 cases here.
     inner = types.SimpleNamespace(array="L1048576(2^20)", columns=tuple(range(20)), factors=factors)
     placement = resolve_module.inner_placement(study, inner)

@@ -119,7 +119,7 @@ def test_inflation_in_pose_chunks_equals_one_batch(monkeypatch):
     robot = load_robot("ur5")
     joints = [[0, -90, 90, -90 + offset, 0, 0] for offset in (0.0, 0.3, 3.0, 30.0, 60.0)]
     poses = joint_poses(robot, joints, degrees=True)
-    factors = [tolerance_factor(f"theta{joint}", [0.05, 0.1]) for joint in range(1, 7)]
+    factors = [tolerance_factor(f"theta{joint}", [0.05, 0.1], degrees=True) for joint in range(1, 7)]
     whole = rpy_check.rpy_inflation_of_poses(robot, poses, factors, noise_plan(6))
     monkeypatch.setattr(rpy_check, "_BATCH_EVALUATIONS", 1)
     chunked = rpy_check.rpy_inflation_of_poses(robot, poses, factors, noise_plan(6))

@@ -35,7 +35,9 @@ def test_analytic_agrees_with_monte_carlo_on_urdf_placement_factors():
     robot = _ur5()
     poses = joint_poses(robot, np.radians(POSES_DEG))
     parameters = ["shoulder_lift_joint.offset_deg", "elbow_joint.z", "wrist_1_joint.roll_deg", "base.yaw_deg", "tool.x"]
-    cases = tolerance_cases(parameters, [[0.02, 0.0005, 0.05, 0.01, 0.001], [0.05, 0.0002, 0.02, 0.03, 0.002]])
+    cases = tolerance_cases(
+        parameters, [[0.02, 0.0005, 0.05, 0.01, 0.001], [0.05, 0.0002, 0.02, 0.03, 0.002]], degrees=True
+    )
     analytic = analytic_estimate(robot, cases, poses)
     sampled = montecarlo_estimate(robot, cases, poses, samples=100_000, seed=3)
     assert np.all((sampled.sn_low - 0.02 < analytic.sn) & (analytic.sn < sampled.sn_high + 0.02))
@@ -45,8 +47,8 @@ def test_analytic_agrees_with_monte_carlo_on_urdf_placement_factors():
 def test_ur5_urdf_and_dh_table_give_the_same_sn_for_joint_offsets():
     urdf, dh = _ur5(), load_robot("ur5")
     tolerances = [[0.01, 0.02, 0.03, 0.04, 0.05, 0.06], [0.05, 0.01, 0.02, 0.01, 0.03, 0.02]]
-    urdf_cases = tolerance_cases([f"{joint}.offset_deg" for joint in UR5_JOINTS], tolerances)
-    dh_cases = tolerance_cases([f"theta{joint + 1}" for joint in range(6)], tolerances)
+    urdf_cases = tolerance_cases([f"{joint}.offset_deg" for joint in UR5_JOINTS], tolerances, degrees=True)
+    dh_cases = tolerance_cases([f"theta{joint + 1}" for joint in range(6)], tolerances, degrees=True)
     joints = np.radians(POSES_DEG)
     for estimate in (analytic_estimate, lambda *arguments: montecarlo_estimate(*arguments, samples=2000, seed=5)):
         from_urdf = estimate(urdf, urdf_cases, joint_poses(urdf, joints))

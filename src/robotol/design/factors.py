@@ -7,9 +7,9 @@ URDF joint's placement, ``<joint>.x``, ``.y``, ``.z``, ``.roll_deg``, ``.pitch_d
 parameter ``base.*`` / ``tool.*`` (x, y, z, roll_deg, pitch_deg, yaw_deg) -- together with its candidate
 tolerances (two or more levels, e.g. tight and loose). Parameters that are not factors stay nominal.
 
-Units: the dataclass stores tolerances internally in radians (angles: ``theta``, ``alpha``, names ending in
-``_deg``) or the robot's length unit; :func:`tolerance_factor` takes them in user units (degrees for angles, the
-length unit for lengths), as study files and the CLI do.
+Units: as everywhere in the Python API, tolerances are in radians for angles (``theta``, ``alpha``, names ending in
+``_deg``) and in the robot's length unit for lengths; ``degrees=True`` reads the angles in degrees instead (as study
+files and the CLI give them). Lengths are never converted.
 
 Public names
 ------------
@@ -20,8 +20,8 @@ properties ``kind``, ``link`` (0-based), ``is_angle``, ``levels``, ``user_tolera
 ``ToleranceCases`` (frozen): ``parameters`` (F names) and ``tolerances`` (cases, F) internal units; the object
 every estimator in :mod:`robotol.evaluate` takes (an :class:`robotol.design.inner.InnerDesign` is one too).
 
-``parse_parameter(name) -> (kind, link)``; ``tolerance_factor(parameter, tolerances, *, name=None)`` (user
-units); ``tolerance_cases(parameters, tolerances, *, user_units=True)``; ``parameter_flat_indices(robot,
+``parse_parameter(name) -> (kind, link)``; ``tolerance_factor(parameter, tolerances, *, name=None,
+degrees=False)``; ``tolerance_cases(parameters, tolerances, *, degrees=False)``; ``parameter_flat_indices(robot,
 parameters) -> ndarray (F,)``; ``PARAMETER_KINDS``; ``ANGLE_KINDS``.
 """
 
@@ -155,18 +155,23 @@ def _to_internal(parameter: str, values: np.ndarray) -> np.ndarray:
     return np.radians(values) if parameter_is_angle(parameter.strip()) else values
 
 
-def tolerance_factor(parameter: str, tolerances: Sequence[float], *, name: str | None = None) -> ToleranceFactor:
-    """Build a :class:`ToleranceFactor` from tolerances in user units (degrees for angles, length unit otherwise).
+def tolerance_factor(
+    parameter: str, tolerances: Sequence[float], *, name: str | None = None, degrees: bool = False
+) -> ToleranceFactor:
+    """Build a :class:`ToleranceFactor`; tolerances in radians for an angle (in degrees with ``degrees=True``) and
+    in the robot's length unit for a length.
 
     Examples
     --------
-    >>> tolerance_factor("theta1", [0.15, 0.3]).tolerances  # radians
+    >>> tolerance_factor("theta1", [0.15, 0.3], degrees=True).tolerances  # radians
     (0.002617993877991494, 0.005235987755982988)
+    >>> tolerance_factor("a1", [0.01, 0.02], degrees=True).tolerances  # lengths are never converted
+    (0.01, 0.02)
     """
     values = _checked_tolerances(tolerances, parameter)
     if values.ndim != 1:
         raise DesignError(f"factor {parameter!r}: tolerances must be a flat list of numbers; got shape {values.shape}")
-    internal = _to_internal(parameter, values)
+    internal = _to_internal(parameter, values) if degrees else values
     return ToleranceFactor(parameter, tuple(float(value) for value in internal), name or "")
 
 
@@ -211,9 +216,10 @@ class ToleranceCases:
 
 
 def tolerance_cases(
-    parameters: Sequence[str], tolerances: Sequence[Sequence[float]] | np.ndarray, *, user_units: bool = True
+    parameters: Sequence[str], tolerances: Sequence[Sequence[float]] | np.ndarray, *, degrees: bool = False
 ) -> ToleranceCases:
-    """Build :class:`ToleranceCases`; with ``user_units`` the angle columns are given in degrees.
+    """Build :class:`ToleranceCases`: angle columns in radians (in degrees with ``degrees``), lengths in the robot's
+    length unit.
 
     Parameters
     ----------
@@ -226,7 +232,7 @@ def tolerance_cases(
     names = tuple(parameters)
     if values.ndim != 2 or values.shape[1] != len(names):
         raise DesignError(f"tolerances must have shape (cases, {len(names)}); got shape {values.shape}")
-    if user_units:
+    if degrees:
         values = np.column_stack([_to_internal(name, values[:, index]) for index, name in enumerate(names)])
     return ToleranceCases(names, values)
 

@@ -443,7 +443,9 @@ def _factors(study: StudyFile, robot: Robot) -> tuple[ToleranceFactor, ...]:
         key = "tolerances" if section.tolerances is not None else "tolerances_deg"
         _check_representable_tolerances(study, robot, (*path, key), values, is_angle=key == "tolerances_deg")
         try:
-            factors.append(tolerance_factor(section.parameter, values, name=section.name or section.parameter))
+            factors.append(
+                tolerance_factor(section.parameter, values, name=section.name or section.parameter, degrees=True)
+            )
         except RobotolError as error:
             raise study.error(path, str(error)) from None
     return tuple(factors)
