@@ -154,7 +154,7 @@ def test_frame_has_plain_columns_and_units_apart(results, name):
     assert isinstance(frame, pandas.DataFrame) and len(frame) > 0
     for column in frame.columns:
         # Plain names: no unit in brackets, no spaces around which a user would have to quote the name.
-        assert isinstance(column, str) and not re.search(r"[()\[\]]", column), column
+        assert isinstance(column, str) and not re.search(r"[()\[\]\s]", column), column
     assert set(frame.attrs["units"]) <= set(frame.columns)
 
 
@@ -208,3 +208,11 @@ def test_study_repr_names_robot_design_poses_best_cases_and_what_next(results):
 def test_repr_of_the_example_studies_is_under_twenty_lines(path):
     lines = repr(run_study(ROOT / "examples" / path)).splitlines()
     assert len(lines) < 20 and "... (" not in lines[-1]
+
+
+def test_every_type_and_public_name_is_on_the_python_api_page():
+    import robotol
+
+    page = (ROOT / "docs" / "python-api.md").read_text(encoding="utf-8")
+    for name in [*TYPES, *robotol.__all__]:
+        assert f"`{name}" in page, name

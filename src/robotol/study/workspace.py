@@ -86,13 +86,15 @@ class PoseSetSummary(Displayed):
         return lines
 
     def to_frame(self) -> Any:
-        """One row per kept pose: ``pose`` (name), one column per axis (named as ``axis_names``, in
-        ``axis_units``) and, for a Cartesian set, ``weight`` (the volume it stands for, length unit cubed)."""
+        """One row per kept pose: ``pose`` (name), one column per axis (``joint1``, ... or ``x``, ``y``, ``z``: the
+        ``axis_names`` without spaces, in ``axis_units``) and, for a Cartesian set, ``weight`` (the volume it stands
+        for, length unit cubed)."""
         columns: dict[str, Any] = {"pose": self.names}
         units: dict[str, str] = {}
         for axis, (name, unit) in enumerate(zip(self.axis_names, self.axis_units, strict=True)):
-            columns[name] = self.coordinates[:, axis]
-            units[name] = unit
+            column = name.replace(" ", "")
+            columns[column] = self.coordinates[:, axis]
+            units[column] = unit
         if self.weights is not None:
             columns["weight"] = self.weights
             units["weight"] = "length unit^3"
