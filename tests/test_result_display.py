@@ -15,40 +15,19 @@ from robotol.design import full_factorial_design, noise_plan, tolerance_factor  
 from robotol.display import MAX_REPR_LINES, Displayed  # noqa: E402
 from robotol.evaluate import analytic_estimate, joint_poses, montecarlo_estimate, taguchi_estimate  # noqa: E402
 from robotol.kinematics import load_robot  # noqa: E402
-from robotol.optimize.costs import FactorCost, ReciprocalCost  # noqa: E402
-from robotol.optimize.model import Target  # noqa: E402
-from robotol.optimize.run import OptimizationSettings, optimize_tolerances  # noqa: E402
-from robotol.optimize.yield_target import YieldTarget  # noqa: E402
 from robotol.study import run_study, study_from_text  # noqa: E402
 from robotol.study.iso9283 import run_iso9283  # noqa: E402
 from robotol.study.optimize_section import optimize_study  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tests" / "study"))
+# The study and yield-target samples of the stages' own tests, shared rather than copied.
+sys.path[:0] = [str(ROOT / "tests" / "study"), str(ROOT / "tests" / "optimize")]
+import test_workspace  # noqa: E402
+import test_yield_target  # noqa: E402
 from study_samples import SMALL_STUDY  # noqa: E402
 
 SPEC = '[spec]\nposition = { max = 0.6, unit = "mm" }\n'
-WORKSPACE = """\
-schema_version = 1
-[study]
-name = "planar-workspace"
-[robot]
-builtin = "planar2"
-[[factors]]
-parameter = "a1"
-tolerances = [0.01, 0.02]
-[[factors]]
-parameter = "theta1"
-tolerances_deg = [0.05, 0.1]
-[estimators.analytic]
-[[pose_sets]]
-method = "grid"
-points = [1, 5]
-ranges_deg = [[0, 0], [0, 180]]
-[workspace]
-sn_threshold_db = 31
-region_bins = 2
-"""
+WORKSPACE = test_workspace.PLANAR + test_workspace.JOINT_GRID
 
 
 def _study(text, tmp_path):
@@ -105,18 +84,7 @@ def results(tmp_path_factory):
     sampled = montecarlo_estimate(robot, inner, poses, samples=200, seed=1, limit=0.05)
     add(sampled)
     add(sampled.population)
-    settings = OptimizationSettings(method="continuous", confirmation_samples=2000, sobol_samples=0)
-    costs = [FactorCost("a1", ReciprocalCost(1.0, 0.1), np.array([0.001, 0.1]), (0.001, 0.1))]
-    target = YieldTarget(min_yield=0.9, limit=0.05, spec_poses=np.array([True, True]))
-    answer = optimize_tolerances(
-        robot,
-        poses,
-        [tolerance_factor("a1", [0.01, 0.05])],
-        costs,
-        Target("max_rms_error", 1.0),
-        settings,
-        yield_target=target,
-    )
+    answer = test_yield_target._two_pose_result("worst-pose")
     add(answer.yield_allocation)
     add(answer.yield_confirmation)
     return found

@@ -438,12 +438,19 @@ class Iso9283Statistics(Displayed):
             f"  AP mean {float(np.max(self.ap_mean)):.4g} at the worst pose, max {float(np.max(self.ap_max)):.4g}; "
             f"RP mean {float(np.max(self.rp_mean)):.4g} at the worst pose, max {float(np.max(self.rp_max)):.4g}"
         )
+        return [*lines, *self.limit_lines()]
+
+    def limit_lines(self, unit: str = "") -> list[str]:
+        """The fractions of the robots within each limit at every pose, one indented line each (``unit``: the
+        limits' unit, named after them)."""
+        lines = []
+        shown = f" {unit}" if unit else ""
         for name, limit, within in (
             ("AP", self.ap_limit, self.ap_within_all),
             ("RP", self.rp_limit, self.rp_within_all),
         ):
             if limit is not None and within is not None:
-                lines.append(f"  {100 * within:.1f} % of robots meet {name} <= {limit:g} at every pose")
+                lines.append(f"  {100 * within:.1f} % of robots meet {name} <= {limit:g}{shown} at every pose")
         if self.both_within_all is not None:
             lines.append(f"  {100 * self.both_within_all:.1f} % meet both")
         return lines

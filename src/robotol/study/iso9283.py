@@ -159,18 +159,9 @@ class Iso9283StudyResult(Displayed):
         lines = [
             f"Iso9283StudyResult {self.config.study.name!r}: robot {robot.name} ({robot.length_unit}), "
             f"{self.units.robots} robots x {len(self.pose_names)} poses ({', '.join(self.pose_names)}), "
-            f"{self.units.cycles} cycles"
+            f"{self.units.cycles} cycles",
+            *statistics.limit_lines(robot.length_unit),
         ]
-        for name, limit, within in (
-            ("AP", statistics.ap_limit, statistics.ap_within_all),
-            ("RP", statistics.rp_limit, statistics.rp_within_all),
-        ):
-            if limit is not None and within is not None:
-                lines.append(
-                    f"  {100 * within:.1f} % of robots meet {name} <= {limit:g} {robot.length_unit} at every pose"
-                )
-        if statistics.both_within_all is not None:
-            lines.append(f"  {100 * statistics.both_within_all:.1f} % meet both")
         worst = int(np.argmax(statistics.ap_mean))
         lines.append(
             f"  worst pose {self.pose_names[worst]}: AP mean {statistics.ap_mean[worst]:.4g}, RP mean "
