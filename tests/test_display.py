@@ -5,7 +5,7 @@ from dataclasses import dataclass
 import numpy as np
 import pytest
 
-from robotol.display import MAX_REPR_LINES, Displayed, frame_from_columns, readonly
+from robotol.display import MAX_REPR_LINES, Displayed, frame_from_columns, freeze_arrays, readonly
 
 
 @dataclass(frozen=True, repr=False)
@@ -49,3 +49,25 @@ def test_readonly_copies():
     assert held[0] == 0.0
     with pytest.raises(ValueError):
         held[0] = 1.0
+
+
+def test_freeze_arrays_copies_writable_arrays_and_keeps_read_only_ones():
+    import dataclasses
+
+    @dataclasses.dataclass(frozen=True)
+    class _Held:
+        writable: np.ndarray
+        shared: np.ndarray
+        count: int = 3
+
+        def __post_init__(self):
+            freeze_arrays(self)
+
+    source = np.arange(3)
+    fixed = readonly([1.0, 2.0])
+    held = _Held(source, fixed)
+    source[0] = 7
+    assert held.writable[0] == 0 and held.writable.dtype == source.dtype
+    assert held.shared is fixed and held.count == 3
+    with pytest.raises(ValueError, match="read-only"):
+        held.writable[0] = 1

@@ -605,7 +605,9 @@ class StudyResult(Displayed):
         units.update(
             {
                 "sn": "dB",
-                "rms_error": response_units[0] if len(response_units) == 1 else "the row's unit column",
+                "rms_error": response_units[0]
+                if len(response_units) == 1
+                else f"{' or '.join(response_units)}: the row's unit column",
                 "rms_reduction": "%",
             }
         )
