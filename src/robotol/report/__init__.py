@@ -11,6 +11,9 @@ Document, Heading, Paragraph, Bullets, TableBlock, FigureBlock, render_markdown,
     The document model and its renderers (reusable by other reports).
 Figure, png_bytes, study_figures
     Figures as PNG bytes (matplotlib Agg canvas).
+Column, ResultTable, result_tables(result) -> tuple[ResultTable, ...], report_frames(result) -> dict
+    A study result as the report's tables of raw values with units in the headers, or those tables as pandas
+    frames by table name.
 csv_text, markdown_table, html_table, format_cell, csv_cell, format_number
     Tables and number formatting.
 TerminalProgress, LineProgress, progress_for
@@ -48,6 +51,10 @@ _PUBLIC = {
     "report_directory_name": "robotol.report.starter",
     "starter_study": "robotol.report.starter",
     "starter_urdf_study": "robotol.report.starter",
+    "Column": "robotol.report.study_tables",
+    "ResultTable": "robotol.report.study_tables",
+    "report_frames": "robotol.report.study_tables",
+    "result_tables": "robotol.report.study_tables",
     "findings": "robotol.report.study_report",
     "study_document": "robotol.report.study_report",
     "write_study_report": "robotol.report.study_report",

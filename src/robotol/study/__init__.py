@@ -12,11 +12,10 @@ StudyConfig
     The validated study (pydantic, frozen); ``StudyConfig.from_mapping(dict)``.
 StudyResult, SNEstimate, DeviationSpread, StudyAnalysis, FactorSummary, PoseSummary, DesignSummary
     The typed result (``DeviationSpread``: an estimator's deviations and their second moment);
-    ``StudyResult.to_frame()`` gives pandas tables.
+    ``StudyResult.to_frame()`` gives one tidy pandas frame (docs/python-api.md); the report's tables are
+    :func:`robotol.report.study_tables`.
 save_results(result, path), load_results(path)
     JSON round trip.
-result_tables(result) -> tuple[ResultTable, ...]
-    The result as tables of raw values with units in the headers.
 """
 
 from __future__ import annotations
@@ -47,9 +46,6 @@ _PUBLIC = {
     "save_results": "robotol.study.result",
     "SCHEMA_VERSION": "robotol.study.schema",
     "StudyConfig": "robotol.study.schema",
-    "Column": "robotol.study.tables",
-    "ResultTable": "robotol.study.tables",
-    "result_tables": "robotol.study.tables",
 }
 
 __all__ = sorted(_PUBLIC)
