@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from robotol.design.validation import column_indices
 from robotol.errors import DesignError
 
 _NAME_PATTERN = re.compile(r"^L(\d+)\((\d+\^\d+(?: \d+\^\d+)*)\)$")
@@ -108,7 +109,7 @@ class OrthogonalArray:
 
     def is_balanced(self, columns: Sequence[int]) -> bool:
         """Whether the given 0-based columns show every combination of their levels equally often."""
-        columns = tuple(int(column) for column in columns)
+        columns = column_indices(columns)
         radices = [self.levels[column] for column in columns]
         cells = int(np.prod(radices)) if radices else 1
         if self.runs % cells:
@@ -130,7 +131,7 @@ class OrthogonalArray:
 
     def select_columns(self, columns: Sequence[int]) -> OrthogonalArray:
         """A new array made of the given 0-based columns, in the order given (e.g. an outer noise array)."""
-        columns = tuple(int(column) for column in columns)
+        columns = column_indices(columns)
         bad = [column for column in columns if not 0 <= column < self.columns]
         if bad or not columns:
             raise DesignError(f"columns {bad or list(columns)} not in 0 .. {self.columns - 1} of {self.name}")

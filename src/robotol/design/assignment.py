@@ -26,7 +26,6 @@ from __future__ import annotations
 
 import functools
 import itertools
-import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Literal
@@ -36,6 +35,7 @@ import numpy as np
 from robotol.design.arrays import OrthogonalArray
 from robotol.design.catalogue import catalogue_names, galois_field, get_array, regular_generators, regular_parameters
 from robotol.design.interactions import contrast_basis, product_basis, spaces_overlap
+from robotol.design.validation import factor_pairs, level_counts
 from robotol.errors import DesignError
 from robotol.options import DEFAULT_SEARCH_LIMIT as DEFAULT_SEARCH_LIMIT
 
@@ -162,45 +162,9 @@ def _label(factors: Sequence[int]) -> str:
     return "x".join(f"F{factor + 1}" for factor in factors)
 
 
-def _whole_number(value: object) -> int | None:
-    # Accept ints and integral floats (numpy scalars included); refuse bools, text, NaN and fractions.
-    if isinstance(value, bool | str | bytes):
-        return None
-    try:
-        number = float(value)  # type: ignore[arg-type]
-    except (TypeError, ValueError):
-        return None
-    if not math.isfinite(number) or not number.is_integer():
-        return None
-    return int(number)
-
-
 def _validated(levels: Sequence[int], interactions: Sequence[Sequence[int]]) -> tuple[tuple[int, ...], tuple]:
-    if isinstance(levels, str | bytes) or not isinstance(levels, Sequence | np.ndarray):
-        raise DesignError(f"factor levels must be a list of counts >= 2, got {levels!r}")
-    counts = tuple(_whole_number(level) for level in levels)
-    if not counts or any(level is None or level < 2 for level in counts):
-        raise DesignError(f"factor levels must be one or more counts >= 2, got {list(levels)}")
-    if isinstance(interactions, str | bytes) or not isinstance(interactions, Sequence | np.ndarray):
-        raise DesignError(f"interactions must be a list of factor pairs, got {interactions!r}")
-    pairs: list[tuple[int, int]] = []
-    for pair in interactions:
-        members = (
-            None
-            if isinstance(pair, str | bytes) or not isinstance(pair, Sequence | np.ndarray)
-            else tuple(_whole_number(value) for value in pair)
-        )
-        if members is None or len(members) != 2 or None in members:
-            raise DesignError(f"interaction {pair!r}: expected a pair of 0-based factor numbers")
-        first, second = members
-        if first == second or not (0 <= first < len(counts) and 0 <= second < len(counts)):
-            raise DesignError(
-                f"interaction {first + 1}x{second + 1} must join two different factors among 1 .. {len(counts)}"
-            )
-        ordered = (min(first, second), max(first, second))
-        if ordered not in pairs:
-            pairs.append(ordered)
-    return tuple(counts), tuple(pairs)
+    counts = level_counts(levels)
+    return counts, factor_pairs(interactions, len(counts))
 
 
 def choose_array(

@@ -3,31 +3,13 @@
 from __future__ import annotations
 
 import math
-import numbers
 from collections.abc import Sequence
 
 import numpy as np
 
 from robotol.design.arrays import OrthogonalArray, format_name
+from robotol.design.validation import level_counts
 from robotol.errors import DesignError
-
-
-def _level_counts(levels: Sequence[int]) -> tuple[int, ...]:
-    """The level counts as Python ints; anything but a sequence of whole numbers >= 2 raises DesignError."""
-    if isinstance(levels, str | bytes) or not isinstance(levels, Sequence | np.ndarray):
-        raise DesignError(f"full factorial levels must be one or more counts >= 2, got {levels!r}")
-    message = f"full factorial levels must be one or more counts >= 2, got {list(levels)}"
-    counts = []
-    for level in levels:
-        # bool is an Integral but no level count; 2.0 is accepted, 2.5 and NaN are not silently truncated.
-        if isinstance(level, bool | np.bool_) or not isinstance(level, numbers.Real):
-            raise DesignError(message)
-        if not (math.isfinite(level) and level == int(level) and level >= 2):
-            raise DesignError(message)
-        counts.append(int(level))
-    if not counts:
-        raise DesignError(message)
-    return tuple(counts)
 
 
 def full_factorial(levels: Sequence[int]) -> OrthogonalArray:
@@ -43,7 +25,7 @@ def full_factorial(levels: Sequence[int]) -> OrthogonalArray:
     OrthogonalArray
         ``prod(levels)`` runs, one column per factor, named e.g. ``L16(2^4)``; its strength is ``len(levels)``.
     """
-    counts = _level_counts(levels)
+    counts = level_counts(levels, what="full factorial levels")
     # Python integers: numpy's int64 product wraps around for 64 two-level factors and passes the size check.
     runs = math.prod(counts)
     if runs > 10_000_000:

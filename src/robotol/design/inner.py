@@ -25,6 +25,7 @@ from robotol.design.arrays import OrthogonalArray
 from robotol.design.catalogue import get_array
 from robotol.design.factorial import full_factorial
 from robotol.design.factors import ToleranceFactor
+from robotol.design.validation import column_indices
 from robotol.errors import DesignError
 
 
@@ -144,7 +145,7 @@ def inner_design(
             picked.append(match)
             free.remove(match)
         return _build(factors, chosen, tuple(picked))
-    picked = tuple(int(column) for column in columns)
+    picked = column_indices(columns, what="inner columns")
     if len(picked) != len(factors):
         raise DesignError(f"{len(picked)} inner columns {list(picked)} given for {len(factors)} factors")
     if len(set(picked)) != len(picked):

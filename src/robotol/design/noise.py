@@ -30,6 +30,7 @@ import numpy as np
 
 from robotol.design.arrays import OrthogonalArray, parse_name
 from robotol.design.catalogue import catalogue_names, get_array
+from robotol.design.validation import column_indices
 from robotol.errors import DesignError, UnknownNameError
 
 NOISE_LEVELS: tuple[int, ...] = (2, 3)
@@ -187,7 +188,7 @@ def noise_plan(
             )
         chosen_columns = _greedy_columns(table, levels, allowed, factors)
     else:
-        chosen_columns = tuple(int(column) for column in columns)
+        chosen_columns = column_indices(columns, what="noise columns")
         if len(chosen_columns) != factors:
             raise DesignError(
                 f"{len(chosen_columns)} noise columns {list(chosen_columns)} given for {factors} noise factors"

@@ -56,6 +56,7 @@ from robotol.design.arrays import OrthogonalArray
 from robotol.design.assignment import DEFAULT_SEARCH_LIMIT, Alias, _Search
 from robotol.design.catalogue import regular_generators, regular_parameters
 from robotol.design.interactions import column_basis, interaction_columns, product_basis, spaces_overlap
+from robotol.design.validation import column_indices, factor_pairs, level_counts
 from robotol.errors import DesignError
 
 PlacementMethod = Literal["exact", "greedy", "assignment", "given", "smallest", "full-factorial"]
@@ -133,22 +134,10 @@ def duplicate_runs(levels: np.ndarray) -> int:
 def _checked(
     array: OrthogonalArray, levels: Sequence[int], interactions: Sequence[Sequence[int]]
 ) -> tuple[tuple[int, ...], tuple[tuple[int, int], ...]]:
-    counts = tuple(int(level) for level in levels)
-    if not counts or any(level < 2 for level in counts):
-        raise DesignError(f"factor levels must be one or more counts >= 2, got {list(levels)}")
+    counts = level_counts(levels)
     if len(counts) > array.columns:
         raise DesignError(f"{array.name} has {array.columns} columns but there are {len(counts)} factors")
-    pairs: list[tuple[int, int]] = []
-    for pair in interactions:
-        first, second = (int(value) for value in pair)
-        if first == second or not (0 <= first < len(counts) and 0 <= second < len(counts)):
-            raise DesignError(
-                f"interaction {first + 1}x{second + 1} must join two different factors among 1 .. {len(counts)}"
-            )
-        ordered = (min(first, second), max(first, second))
-        if ordered not in pairs:
-            pairs.append(ordered)
-    return counts, tuple(pairs)
+    return counts, factor_pairs(interactions, len(counts))
 
 
 def _labels(names: Sequence[str] | None, count: int) -> tuple[str, ...]:
@@ -304,7 +293,7 @@ def describe_placement(
     names: Sequence[str] | None = None,
 ) -> Placement:
     """The alias structure and repeated runs of factors on the given 0-based ``columns`` of ``array``."""
-    picked = tuple(int(column) for column in columns)
+    picked = column_indices(columns)
     if len(set(picked)) != len(picked) or any(not 0 <= column < array.columns for column in picked):
         raise DesignError(f"columns must be distinct and in 0 .. {array.columns - 1}; got {list(picked)}")
     counts, pairs = _checked(array, [array.levels[column] for column in picked], interactions)
