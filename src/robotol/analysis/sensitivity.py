@@ -34,14 +34,15 @@ from robotol.analysis.roundoff import snap_ties
 from robotol.compat import generator_keyword
 from robotol.design.experiment import scaled_deviations
 from robotol.design.factors import parameter_flat_indices
-from robotol.errors import RobotolError, UnknownNameError
+from robotol.errors import RobotolError
 from robotol.evaluate.batch import evaluate_deviations
 from robotol.evaluate.budget import DEFAULT_MEMORY_BYTES, evaluations_within
 from robotol.evaluate.engine import run_tasks
 from robotol.evaluate.poses import NominalPoses
 from robotol.evaluate.responses import check_response, response_unit
+from robotol.options import DISTRIBUTIONS, checked_choice
 
-SOBOL_DISTRIBUTIONS: tuple[str, ...] = ("normal", "uniform", "truncated-normal")
+SOBOL_DISTRIBUTIONS = DISTRIBUTIONS
 
 
 @dataclass(frozen=True)
@@ -89,8 +90,7 @@ class SobolIndices:
 def _distributions(tolerances: np.ndarray, distribution: str, k: float) -> list:
     from scipy import stats
 
-    if distribution not in SOBOL_DISTRIBUTIONS:
-        raise UnknownNameError(f"unknown distribution {distribution!r}; valid: {', '.join(SOBOL_DISTRIBUTIONS)}")
+    checked_choice("distribution", distribution, DISTRIBUTIONS)
     if not (np.isfinite(k) and k > 0.0):
         raise RobotolError(f"k = {k!r} must be finite and > 0")
     if distribution == "normal":

@@ -8,7 +8,9 @@ import math
 import sys
 from typing import Any
 
-FORMATS = ("text", "json")
+from robotol.options import OUTPUT_FORMATS
+
+FORMATS = OUTPUT_FORMATS
 
 
 def add_format_option(parser: argparse.ArgumentParser) -> None:

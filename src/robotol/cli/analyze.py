@@ -21,7 +21,7 @@ from robotol.cli._arguments import number
 from robotol.cli._output import add_format_option, print_json
 from robotol.errors import DesignError
 from robotol.files import parse_integer
-from robotol.options import SN_KINDS
+from robotol.options import MEASURED_DATA, SN_KINDS
 
 if TYPE_CHECKING:
     import numpy as np
@@ -62,7 +62,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     parser.add_argument(
         "--anova-on",
-        choices=("sn", "raw"),
+        choices=MEASURED_DATA,
         default="sn",
         help="ANOVA of the per-run S/N (default) or of the raw responses",
     )

@@ -38,10 +38,11 @@ from robotol.design.interactions import contrast_basis, product_basis, spaces_ov
 from robotol.design.validation import factor_pairs, level_counts
 from robotol.errors import DesignError
 from robotol.options import DEFAULT_SEARCH_LIMIT as DEFAULT_SEARCH_LIMIT
+from robotol.options import LIMIT_ACTIONS
+from robotol.options import LimitAction as LimitAction
 
 PlacementKind = Literal["column", "dummy", "merged"]
-LimitAction = Literal["error", "continue"]
-_LIMIT_ACTIONS = ("error", "continue")
+_LIMIT_ACTIONS = LIMIT_ACTIONS
 _TOLERANCE = 1e-9
 # Pools up to this many candidates get every interaction with a placed partner computed at once.
 _WHOLE_POOL = 400

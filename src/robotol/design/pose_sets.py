@@ -29,9 +29,8 @@ from robotol.compat import generator_keyword
 from robotol.errors import DesignError, UnreachablePoseError
 from robotol.files import decode_text, parse_number, parse_number_cells, read_bounded
 from robotol.kinematics.inverse import inverse_kinematics
+from robotol.options import POSE_SET_METHODS as POSE_SET_METHODS
 
-POSE_SET_METHODS: tuple[str, ...] = ("grid", "sobol", "latin-hypercube", "csv")
-"""How a pose set is generated: a grid, a Sobol or Latin hypercube sample, or the rows of a CSV file."""
 MAX_CSV_BYTES = 64 * 2**20
 """Largest pose CSV file (bytes): about a million rows of six joint values."""
 

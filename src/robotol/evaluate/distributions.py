@@ -16,15 +16,14 @@ Public names
 from __future__ import annotations
 
 import math
-from typing import Literal, get_args
 
 import numpy as np
 from scipy import special
 
-from robotol.errors import RobotolError, UnknownNameError
-
-Distribution = Literal["normal", "uniform", "truncated-normal"]
-DISTRIBUTIONS: tuple[str, ...] = get_args(Distribution)
+from robotol.errors import RobotolError
+from robotol.options import DISTRIBUTIONS as DISTRIBUTIONS
+from robotol.options import Distribution as Distribution
+from robotol.options import checked_choice
 
 
 def check_distribution(distribution: str, k: float) -> tuple[str, float]:
@@ -37,8 +36,7 @@ def check_distribution(distribution: str, k: float) -> tuple[str, float]:
     RobotolError
         For a bad k.
     """
-    if distribution not in DISTRIBUTIONS:
-        raise UnknownNameError(f"unknown distribution {distribution!r}; valid: {', '.join(DISTRIBUTIONS)}")
+    checked_choice("distribution", distribution, DISTRIBUTIONS)
     value = float(k)
     if not math.isfinite(value) or value <= 0.0:
         raise RobotolError(f"k (sigma = tolerance / k) must be finite and > 0; got {k!r}")

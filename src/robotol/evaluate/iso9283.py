@@ -39,7 +39,6 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
-from typing import Literal, get_args
 
 import numpy as np
 
@@ -50,9 +49,10 @@ from robotol.evaluate.budget import DEFAULT_MEMORY_BYTES, bytes_per_evaluation, 
 from robotol.evaluate.distributions import check_distribution, standard_multipliers
 from robotol.evaluate.poses import NominalPoses
 from robotol.kinematics import forward_kinematics, rpy_angles, wrap_angle
+from robotol.options import JOINT_NOISE_KINDS, JointNoiseKind
 
-NoiseKind = Literal["none", "normal", "uniform", "quantisation"]
-NOISE_KINDS: tuple[str, ...] = get_args(NoiseKind)
+NoiseKind = JointNoiseKind
+NOISE_KINDS = JOINT_NOISE_KINDS
 BLOCK_ROBOTS = 64
 """Units per random-number block; the unit of chunking."""
 DEFAULT_CYCLES = 30

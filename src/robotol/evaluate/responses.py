@@ -14,18 +14,16 @@ Public names
 
 from __future__ import annotations
 
-from typing import Literal, get_args
-
 import numpy as np
 
-from robotol.errors import UnknownNameError
 from robotol.evaluate.poses import NominalPoses
 from robotol.kinematics import Pose, position_error, rotation_angle, rpy_error_deg
+from robotol.options import ORIENTATION_METRICS as ORIENTATION_METRICS
+from robotol.options import RESPONSES, Response, checked_choice
+from robotol.options import OrientationMetric as OrientationMetric
 
-ResponseKind = Literal["position", "orientation"]
-RESPONSE_KINDS: tuple[str, ...] = get_args(ResponseKind)
-OrientationMetric = Literal["rpy", "geodesic"]
-ORIENTATION_METRICS: tuple[str, ...] = get_args(OrientationMetric)
+ResponseKind = Response
+RESPONSE_KINDS = RESPONSES
 
 
 def check_response(response: str, orientation_metric: str) -> tuple[str, str | None]:
@@ -36,12 +34,8 @@ def check_response(response: str, orientation_metric: str) -> tuple[str, str | N
     UnknownNameError
         Naming the bad value and the valid set.
     """
-    if response not in RESPONSE_KINDS:
-        raise UnknownNameError(f"unknown response {response!r}; valid: {', '.join(RESPONSE_KINDS)}")
-    if orientation_metric not in ORIENTATION_METRICS:
-        raise UnknownNameError(
-            f"unknown orientation metric {orientation_metric!r}; valid: {', '.join(ORIENTATION_METRICS)}"
-        )
+    checked_choice("response", response, RESPONSES)
+    checked_choice("orientation metric", orientation_metric, ORIENTATION_METRICS)
     return response, (orientation_metric if response == "orientation" else None)
 
 

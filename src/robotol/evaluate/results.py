@@ -18,15 +18,15 @@ Public names
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Literal, get_args
 
 import numpy as np
 
+from robotol.evaluate.aggregate import aggregate_sn
 from robotol.evaluate.population import PopulationStatistics
-from robotol.evaluate.sn import sn_from_mean_square
+from robotol.options import ESTIMATORS, Estimator, PoseAggregate
 
-EstimatorName = Literal["taguchi", "montecarlo", "analytic"]
-ESTIMATOR_NAMES: tuple[str, ...] = get_args(EstimatorName)
+EstimatorName = Estimator
+ESTIMATOR_NAMES = ESTIMATORS
 
 
 @dataclass(frozen=True, eq=False)
@@ -82,17 +82,21 @@ class Estimate:
     @property
     def sn_mean(self) -> np.ndarray:
         """(cases,) mean over poses of the per-pose S/N, dB."""
-        return np.mean(self.sn, axis=1)
+        return aggregate_sn(self.sn, self.mean_square, "mean")
 
     @property
     def sn_worst(self) -> np.ndarray:
         """(cases,) the worst (lowest) per-pose S/N, dB."""
-        return np.min(self.sn, axis=1)
+        return aggregate_sn(self.sn, self.mean_square, "worst")
 
     @property
     def sn_pooled(self) -> np.ndarray:
         """(cases,) -10 log10 of the mean square averaged over poses, dB."""
-        return sn_from_mean_square(np.mean(self.mean_square, axis=1))
+        return aggregate_sn(self.sn, self.mean_square, "pooled")
+
+    def aggregate(self, name: PoseAggregate) -> np.ndarray:
+        """(cases,) the S/N aggregated over poses as ``name`` says (``"mean"``, ``"worst"`` or ``"pooled"``), dB."""
+        return aggregate_sn(self.sn, self.mean_square, name)
 
 
 @dataclass(frozen=True, eq=False)

@@ -24,9 +24,9 @@ from robotol.kinematics.metrics import rotation_from_rpy
 from robotol.kinematics.robot import JOINT_TYPES, Robot
 from robotol.kinematics.urdf import load_urdf
 from robotol.locate import KeyPath, format_key_path, line_of
+from robotol.options import LENGTH_UNITS as LENGTH_UNITS
 from robotol.toml_text import parse_toml
 
-LENGTH_UNITS = ("m", "cm", "mm", "in", "ft")
 TOP_LEVEL_KEYS = ("name", "description", "source", "convention", "length_unit", "base", "tool", "links")
 LINK_KEYS = ("joint", "theta_offset_deg", "d", "a", "alpha_deg", "limits_deg", "limits")
 TRANSFORM_KEYS = ("xyz", "rpy_deg")

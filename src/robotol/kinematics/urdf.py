@@ -25,13 +25,13 @@ from robotol.errors import KinematicsError, RobotFileError
 from robotol.files import read_bounded
 from robotol.kinematics.placement import rotations_from_rpy, rpy_from_rotation
 from robotol.kinematics.robot import Robot
+from robotol.options import METRES_PER_UNIT
 
 MAX_URDF_BYTES = 16 * 2**20
 """Largest URDF file read, bytes (the largest published arm descriptions are a few hundred kB)."""
 
 URDF_JOINT_TYPES = ("revolute", "continuous", "prismatic", "fixed", "floating", "planar")
 CHAIN_JOINT_TYPES = ("revolute", "continuous", "prismatic", "fixed")
-METRES_PER_UNIT = {"m": 1.0, "cm": 0.01, "mm": 0.001, "in": 0.0254, "ft": 0.3048}
 CONTINUOUS_LIMITS = (-math.pi, math.pi)
 """Joint range given to a continuous joint: one full turn, every configuration."""
 

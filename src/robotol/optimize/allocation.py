@@ -25,19 +25,19 @@ import concurrent.futures
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Literal, get_args
 
 import numpy as np
 
-from robotol.errors import DesignError, RobotolError, UnknownNameError
+from robotol.errors import DesignError, RobotolError
 from robotol.evaluate.budget import DEFAULT_MEMORY_BYTES, rows_within
 from robotol.evaluate.engine import run_tasks
 from robotol.evaluate.sn import sn_from_mean_square
 from robotol.optimize.costs import FactorCost
 from robotol.optimize.model import MeanSquareModel, Target
+from robotol.options import ALLOCATION_METHODS, AllocationMethod, checked_choice
 
-Method = Literal["auto", "exhaustive", "continuous"]
-METHODS: tuple[str, ...] = get_args(Method)
+Method = AllocationMethod
+METHODS = ALLOCATION_METHODS
 DEFAULT_MAX_COMBINATIONS = 100_000
 HARD_MAX_COMBINATIONS = 10_000_000
 _CHUNK = 65_536
@@ -195,8 +195,7 @@ def search_range(method: str, costs: Sequence[FactorCost], max_combinations: int
 
 
 def _choose_method(method: str, costs: Sequence[FactorCost], max_combinations: int) -> str:
-    if method not in METHODS:
-        raise UnknownNameError(f"unknown optimisation method {method!r}; valid: {', '.join(METHODS)}")
+    checked_choice("optimisation method", method, METHODS)
     no_grades = [cost.name for cost in costs if cost.grades.size == 0]
     not_continuous = [
         (cost.name, "a grade table" if not cost.model.continuous else "no bounds")

@@ -15,32 +15,24 @@ Aggregates over poses: ``"worst"`` is the largest mean square over poses (every 
 study's ``[analysis] aggregate = "pooled"``, not its ``"mean"`` of the per-pose S/N).
 S/N values are smaller-the-better, ``-10 log10(mean square)`` dB of the error in ``unit``.
 
-Public names: ``MeanSquareModel``, ``Target``, ``AGGREGATES``, ``RESPONSES``, ``TARGET_KINDS``.
+Public names: ``MeanSquareModel``, ``Target``; ``AGGREGATES``, ``RESPONSES``, ``TARGET_KINDS`` (from
+``robotol.options``).
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Literal, get_args
 
 import numpy as np
 
-from robotol.errors import RobotolError, UnknownNameError
+from robotol.errors import RobotolError
+from robotol.evaluate.aggregate import aggregate_mean_square
 from robotol.evaluate.sn import sn_from_mean_square
-
-Aggregate = Literal["worst", "pooled"]
-Response = Literal["position", "orientation"]
-TargetKind = Literal["min_sn_db", "max_rms_error"]
-AGGREGATES: tuple[str, ...] = get_args(Aggregate)
-RESPONSES: tuple[str, ...] = get_args(Response)
-TARGET_KINDS: tuple[str, ...] = get_args(TargetKind)
-
-
-def _choice(name: str, value: str, valid: tuple[str, ...]) -> str:
-    if value not in valid:
-        raise UnknownNameError(f"unknown {name} {value!r}; valid: {', '.join(valid)}")
-    return value
+from robotol.options import RESPONSES as RESPONSES
+from robotol.options import TARGET_AGGREGATES as AGGREGATES
+from robotol.options import TARGET_KINDS as TARGET_KINDS
+from robotol.options import TargetAggregate, TargetKind, checked_choice
 
 
 @dataclass(frozen=True)
@@ -64,7 +56,7 @@ class MeanSquareModel:
     unit: str
 
     def __post_init__(self) -> None:
-        _choice("response", self.response, RESPONSES)
+        checked_choice("response", self.response, RESPONSES)
         coefficients = np.array(self.coefficients, dtype=float)
         if coefficients.ndim != 2 or coefficients.shape[1] != len(self.parameters) or coefficients.shape[0] < 1:
             raise RobotolError(
@@ -88,16 +80,13 @@ class MeanSquareModel:
 
     def rows(self, aggregate: str) -> np.ndarray:
         """The constraint rows (R, F): one per pose for ``"worst"``, their mean (1 row) for ``"pooled"``."""
-        if _choice("aggregate", aggregate, AGGREGATES) == "worst":
+        if checked_choice("aggregate", aggregate, AGGREGATES) == "worst":
             return self.coefficients
         return self.coefficients.mean(axis=0, keepdims=True)
 
-    def aggregate_mean_square(self, tolerances: np.ndarray, aggregate: str) -> np.ndarray:
+    def aggregate_mean_square(self, tolerances: np.ndarray, aggregate: TargetAggregate) -> np.ndarray:
         """Aggregate mean square (...) over poses: the largest (``"worst"``) or the pooled mean (``"pooled"``)."""
-        per_pose = self.mean_square(tolerances)
-        if _choice("aggregate", aggregate, AGGREGATES) == "worst":
-            return per_pose.max(axis=-1)
-        return per_pose.mean(axis=-1)
+        return aggregate_mean_square(self.mean_square(tolerances), aggregate)
 
 
 @dataclass(frozen=True)
@@ -114,13 +103,13 @@ class Target:
         Every pose must meet it (``"worst"``), or the mean square pooled over the poses (``"pooled"``).
     """
 
-    kind: str
+    kind: TargetKind
     value: float
-    aggregate: str = "worst"
+    aggregate: TargetAggregate = "worst"
 
     def __post_init__(self) -> None:
-        _choice("target", self.kind, TARGET_KINDS)
-        _choice("aggregate", self.aggregate, AGGREGATES)
+        checked_choice("target", self.kind, TARGET_KINDS)
+        checked_choice("aggregate", self.aggregate, AGGREGATES)
         value = float(self.value)
         if not math.isfinite(value) or (self.kind == "max_rms_error" and value <= 0.0):
             raise RobotolError(

@@ -26,6 +26,7 @@ from robotol.design.factors import ToleranceCases, ToleranceFactor
 from robotol.design.inner import InnerDesign
 from robotol.design.noise import NoisePlan
 from robotol.errors import RobotolError
+from robotol.evaluate.aggregate import aggregate_mean_square
 from robotol.evaluate.montecarlo import montecarlo_estimate
 from robotol.evaluate.poses import NominalPoses
 from robotol.evaluate.sn import sn_from_mean_square
@@ -179,11 +180,6 @@ class OptimizationResult:
         return {factor.parameter: ("deg" if factor.is_angle else self.length_unit) for factor in self.factors}
 
 
-def _aggregate(mean_square: np.ndarray, aggregate: str) -> np.ndarray:
-    """The mean square aggregated over poses (the last axis): the largest (``"worst"``) or the pooled mean."""
-    return mean_square.max(axis=-1) if aggregate == "worst" else mean_square.mean(axis=-1)
-
-
 def confirm_by_montecarlo(
     robot,
     poses: NominalPoses,
@@ -208,7 +204,7 @@ def confirm_by_montecarlo(
         progress=progress,
         executor=executor,
     )
-    mean_square = float(_aggregate(estimate.mean_square[0], target.aggregate))
+    mean_square = float(aggregate_mean_square(estimate.mean_square[0], target.aggregate))
     return MonteCarloConfirmation(
         sn_db=float(sn_from_mean_square(mean_square)),
         rms_error=math.sqrt(mean_square),
@@ -241,7 +237,7 @@ def taguchi_anova_importance(
         orientation_metric=settings.orientation_metric,
         executor=executor,
     )
-    mean_square = _aggregate(estimate.mean_square, aggregate)
+    mean_square = aggregate_mean_square(estimate.mean_square, aggregate)
     names = tuple(inner.parameters)
     table = anova(inner.levels, sn_from_mean_square(mean_square), names)
     return anova_importance(table, names)

@@ -27,7 +27,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Literal, get_args
 
 import numpy as np
 
@@ -41,9 +40,10 @@ from robotol.evaluate.poses import NominalPoses
 from robotol.evaluate.responses import check_response
 from robotol.optimize.allocation import Allocation, allocate, search_range
 from robotol.optimize.model import MeanSquareModel, Target
+from robotol.options import YIELD_READINGS as YIELD_READINGS
+from robotol.options import YieldReading as YieldReading
+from robotol.options import checked_choice
 
-YieldReading = Literal["worst-pose", "every-pose"]
-YIELD_READINGS: tuple[str, ...] = get_args(YieldReading)
 BISECTION_STEPS = 40
 
 
@@ -76,8 +76,7 @@ class YieldTarget:
             raise RobotolError(f"min_yield must be in (0, 1); got {self.min_yield!r}")
         if not (math.isfinite(self.limit) and self.limit > 0.0):
             raise RobotolError(f"the yield limit must be finite and > 0; got {self.limit!r}")
-        if self.reading not in YIELD_READINGS:
-            raise RobotolError(f"unknown yield reading {self.reading!r}; valid: {', '.join(YIELD_READINGS)}")
+        checked_choice("yield reading", self.reading, YIELD_READINGS)
 
     def criterion(self, out_of_spec: np.ndarray) -> np.ndarray:
         """The first-order yield the target is judged on, from per-pose out-of-spec probabilities (..., P)."""

@@ -18,7 +18,7 @@ from robotol.study.problems import StudyProblem, format_value
 from robotol.study.schema import RESPONSE_NAMES, StudyConfig
 
 FULL_FACTORIAL = "full-factorial"
-RESPONSES_OF_MEASURE = {"position": ("position",), "orientation": ("orientation",), "both": ("position", "orientation")}
+RESPONSES_OF_MEASURE = {"position": ("position",), "orientation": ("orientation",), "both": RESPONSE_NAMES}
 AUTO = "auto"
 ANGLE_KINDS = ("theta", "alpha")
 MAX_ANGLE_TOLERANCE_DEG = 180.0

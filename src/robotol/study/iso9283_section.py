@@ -41,13 +41,15 @@ Public names: ``Iso9283Section``, ``CubeSection``, ``NoiseSection``, ``LimitsSec
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING, Annotated, Literal
+from typing import TYPE_CHECKING, Annotated
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from robotol.errors import StudyFileError
 from robotol.evaluate.iso9283 import DEFAULT_CYCLES, DEFAULT_QUANTILES, MAX_CYCLES, MAX_ROBOTS, JointNoise
+from robotol.options import METRES_PER_UNIT as METRES_PER_UNIT
+from robotol.options import Distribution, LengthUnit
 
 if TYPE_CHECKING:
     from robotol.design.factors import ToleranceFactor
@@ -59,8 +61,6 @@ FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
 PositiveFloat = Annotated[float, Field(gt=0.0, allow_inf_nan=False)]
 Row3 = tuple[FiniteFloat, FiniteFloat, FiniteFloat]
 
-METRES_PER_UNIT = {"m": 1.0, "cm": 0.01, "mm": 0.001, "in": 0.0254, "ft": 0.3048}
-"""The length units of robot files, in metres (for limits given in another unit than the robot's)."""
 NOISE_KEYS = {
     "sigma_deg": ("normal", True),
     "half_width_deg": ("uniform", True),
@@ -137,7 +137,7 @@ class LimitsSection(BaseModel):
 
     model_config = _STRICT
 
-    unit: Literal["m", "cm", "mm", "in", "ft"] | None = None
+    unit: LengthUnit | None = None
     ap: PositiveFloat | None = None
     rp: PositiveFloat | None = None
 
@@ -162,7 +162,7 @@ class Iso9283Section(BaseModel):
     cycles: Annotated[int, Field(ge=2, le=MAX_CYCLES)] = DEFAULT_CYCLES
     seed: Annotated[int, Field(ge=0, lt=2**63)] = 0
     levels: tuple[Annotated[int, Field(ge=1)], ...] | None = None
-    distribution: Literal["normal", "uniform", "truncated-normal"] | None = None
+    distribution: Distribution | None = None
     k: Annotated[float, Field(gt=0.0, le=100.0, allow_inf_nan=False)] | None = None
     quantiles: Annotated[tuple[FiniteFloat, ...], Field(min_length=1, max_length=20)] = DEFAULT_QUANTILES
     cube: CubeSection

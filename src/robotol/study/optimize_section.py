@@ -59,6 +59,7 @@ from pydantic import BaseModel, ConfigDict, Field, field_validator, model_valida
 from robotol.errors import StudyFileError
 from robotol.optimize.costs import ExponentialCost, FactorCost, GradeTable, ReciprocalCost
 from robotol.optimize.model import Target
+from robotol.options import AllocationMethod, Response, TargetAggregate, YieldReading
 
 if TYPE_CHECKING:
     from robotol.design.factors import ToleranceFactor
@@ -192,7 +193,7 @@ class TargetSection(BaseModel):
     min_yield: Annotated[float, Field(gt=0.0, lt=1.0, allow_inf_nan=False)] | None = Field(
         default=None, description="smallest acceptable fraction of robots within the [spec] limit"
     )
-    at: Literal["worst-pose", "every-pose"] | None = Field(
+    at: YieldReading | None = Field(
         default=None, description="min_yield at each spec pose on its own, or at all of them at once"
     )
 
@@ -252,9 +253,9 @@ class OptimizeSection(BaseModel):
 
     model_config = _STRICT
 
-    response: Literal["position", "orientation"] = "position"
-    aggregate: Literal["worst", "pooled"] = "worst"
-    method: Literal["auto", "exhaustive", "continuous"] = "auto"
+    response: Response = "position"
+    aggregate: TargetAggregate = "worst"
+    method: AllocationMethod = "auto"
     target: TargetSection
     costs: dict[str, CostEntry] = Field(min_length=1, description="one cost model per factor, by parameter name")
     max_combinations: int = Field(

@@ -6,7 +6,7 @@ S/N in dB; mean squares in the response unit squared (length unit^2 or deg^2).
 Public names: ``StudyResult``, ``SNEstimate``, ``DeviationSpread``, ``StudyAnalysis``, ``FactorSummary``,
 ``PoseSummary``, ``DesignSummary``, ``RESULT_FORMAT``, ``save_results(result, path)``, ``load_results(path)``,
 ``result_to_json_data(result)``, ``result_json_text(result)``, ``result_from_json_data(data)``,
-``aggregate_sn(sn, mean_square, name)``.
+``aggregate_sn(sn, mean_square, name)`` (the one in ``robotol.evaluate.aggregate``).
 """
 
 from __future__ import annotations
@@ -29,30 +29,15 @@ from robotol.analysis.identifiability import Identifiability
 from robotol.atomic import write_text_atomic
 from robotol.design.assignment import Alias
 from robotol.errors import RobotolError, StudyFileError
+from robotol.evaluate.aggregate import aggregate_sn as aggregate_sn
 from robotol.evaluate.montecarlo import BLOCK_SAMPLES
-from robotol.evaluate.sn import sn_from_mean_square
+from robotol.options import RESPONSES
 from robotol.study.schema import StudyConfig
 from robotol.study.spec_result import SpecResult
 from robotol.study.tightening import DirectTighteningChoice, TighteningBasis
 from robotol.study.workspace import WorkspaceSummary
 
 RESULT_FORMAT = "robotol-study-result/1"
-AGGREGATES = ("mean", "worst", "pooled")
-
-
-def aggregate_sn(sn: np.ndarray, mean_square: np.ndarray, name: str) -> np.ndarray:
-    """Per-case S/N (cases,) from per-pose ``sn`` and ``mean_square`` (cases, P), aggregated over poses.
-
-    ``"mean"``: the mean of the per-pose S/N; ``"worst"``: the lowest; ``"pooled"``: -10 log10 of the mean square
-    averaged over poses (dB).
-    """
-    if name == "mean":
-        return np.mean(sn, axis=1)
-    if name == "worst":
-        return np.min(sn, axis=1)
-    if name == "pooled":
-        return sn_from_mean_square(np.mean(mean_square, axis=1))
-    raise StudyFileError(f"unknown aggregate {name!r}; valid: {', '.join(AGGREGATES)}")
 
 
 @dataclass(frozen=True)
@@ -341,7 +326,7 @@ class StudyResult:
 
     def primary_estimator_of(self, response: str) -> str:
         """The estimator the analysis of ``response`` uses: ``[analysis.<response>] estimator``, else the primary."""
-        if response not in ("position", "orientation"):
+        if response not in RESPONSES:
             return self.primary_estimator
         return self.config.analysis.for_response(response).estimator or self.primary_estimator
 

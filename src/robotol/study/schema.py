@@ -22,12 +22,24 @@ from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
+from robotol.options import (
+    ESTIMATORS,
+    RESPONSES,
+    Distribution,
+    Estimator,
+    ImprovementMeasure,
+    LengthUnit,
+    Measure,
+    OrientationMetric,
+    PoseAggregate,
+    PoseSetMethod,
+)
 from robotol.study.iso9283_section import Iso9283Section
 from robotol.study.optimize_section import OptimizeSection
 from robotol.study.spec_section import SpecSection
 
 SCHEMA_VERSION = 1
-ESTIMATOR_NAMES: tuple[str, ...] = ("taguchi", "montecarlo", "analytic")
+ESTIMATOR_NAMES = ESTIMATORS
 MIN_SAMPLES = 100
 MAX_SAMPLES = 100_000_000
 MAX_SEARCH_LIMIT = 10**9
@@ -83,7 +95,7 @@ class RobotSection(_Section):
     base_link: Annotated[str, Field(min_length=1)] | None = None
     tip_link: Annotated[str, Field(min_length=1)] | None = None
     tool: TransformSection | None = None
-    length_unit: Literal["m", "cm", "mm", "in", "ft"] | None = None
+    length_unit: LengthUnit | None = None
 
 
 class PoseSection(_Section):
@@ -105,7 +117,6 @@ class PoseSection(_Section):
 
 MAX_POSE_SET_POINTS = 100_000
 """Most points of one pose set (and most poses of a study): the results hold an S/N per case and pose."""
-PoseSetMethod = Literal["grid", "sobol", "latin-hypercube", "csv"]
 Range = tuple[FiniteFloat, FiniteFloat]
 Points = Annotated[int, Field(ge=1, le=MAX_POSE_SET_POINTS)]
 
@@ -229,8 +240,8 @@ class ResponsesSection(_Section):
     estimators compute.
     """
 
-    measure: Literal["position", "orientation", "both"] = "position"
-    orientation_metric: Literal["rpy", "geodesic"] = "geodesic"
+    measure: Measure = "position"
+    orientation_metric: OrientationMetric = "geodesic"
     sn: Literal["smaller"] = "smaller"
 
 
@@ -247,7 +258,7 @@ class MonteCarloSection(_Section):
     """
 
     samples: Annotated[int, Field(ge=MIN_SAMPLES, le=MAX_SAMPLES)] = 10_000
-    distribution: Literal["normal", "uniform", "truncated-normal"] = "normal"
+    distribution: Distribution = "normal"
     k: Annotated[float, Field(gt=0.0, le=100.0, allow_inf_nan=False)] = 1.0
     common_random_numbers: bool = True
     seed: Annotated[int, Field(ge=0, lt=2**63)] = 0
@@ -257,7 +268,7 @@ class MonteCarloSection(_Section):
 class AnalyticSection(_Section):
     """``[estimators.analytic]``: first-order propagation through the parameter Jacobian."""
 
-    distribution: Literal["normal", "uniform", "truncated-normal"] | None = None
+    distribution: Distribution | None = None
     k: Annotated[float, Field(gt=0.0, le=100.0, allow_inf_nan=False)] | None = None
 
 
@@ -283,9 +294,8 @@ def _check_reference_case(value: Any) -> int | str | None:
     raise ValueError(f'got {value!r}; allowed: a case number >= 1 or "loosest"')
 
 
-AnalysisEstimator = Literal["taguchi", "montecarlo", "analytic"]
-Aggregate = Literal["mean", "worst", "pooled"]
-ImprovementMeasure = Literal["rms", "db_ratio"]
+AnalysisEstimator = Estimator
+Aggregate = PoseAggregate
 Interactions = tuple[tuple[Name, Name], ...]
 PoolTerms = tuple[Annotated[str, Field(min_length=1)], ...]
 TieTolerance = Annotated[float, Field(ge=0.0, le=10.0, allow_inf_nan=False)]
@@ -299,7 +309,7 @@ ANALYSIS_KEYS: tuple[str, ...] = (
     "tie_tolerance_db",
 )
 """The keys of ``[analysis]`` that ``[analysis.position]`` and ``[analysis.orientation]`` may override."""
-RESPONSE_NAMES: tuple[str, ...] = ("position", "orientation")
+RESPONSE_NAMES = RESPONSES
 
 
 class AnalysisOverrideSection(_Section):

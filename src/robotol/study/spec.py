@@ -16,12 +16,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from robotol.evaluate.poses import NominalPoses
-from robotol.kinematics import LENGTH_UNITS
+from robotol.options import LENGTH_UNITS, METRES_PER_UNIT, RESPONSES
 from robotol.study.loader import StudyFile
 from robotol.study.problems import format_value
-
-METRES_PER_UNIT: dict[str, float] = {"m": 1.0, "cm": 0.01, "mm": 0.001, "in": 0.0254, "ft": 0.3048}
-"""Metres in one of each length unit a robot file may declare (``robotol.kinematics.LENGTH_UNITS``)."""
 
 
 def length_conversion(from_unit: str, to_unit: str) -> float:
@@ -69,7 +66,7 @@ def resolve_spec(
     if "montecarlo" not in estimators:
         raise study.error(("spec",), "a [spec] needs the Monte Carlo estimator: add [estimators.montecarlo]")
     limits = []
-    for response in ("position", "orientation"):
+    for response in RESPONSES:
         entry = getattr(section, response)
         if entry is None:
             continue

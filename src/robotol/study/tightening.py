@@ -31,6 +31,7 @@ import numpy as np
 from robotol.analysis import TighteningChoice, percent_improvement
 from robotol.design.factors import ToleranceFactor
 from robotol.errors import RobotolError
+from robotol.options import ESTIMATORS
 
 EXHAUSTIVE_LIMIT = 12
 """Up to this many factors every one of the 2^F tightened sets is ranked; beyond it, greedy forward selection."""
@@ -47,7 +48,7 @@ SetEvaluation = Callable[[str, np.ndarray], tuple[np.ndarray, int]]
 """``evaluate(estimator, levels)``: the aggregated S/N (m,) of the sets at 0-based ``levels`` (m, F), and the
 kinematics evaluations it made."""
 
-_ORDER = ("taguchi", "montecarlo", "analytic")
+_ORDER = ESTIMATORS
 
 
 @dataclass(frozen=True)
