@@ -8,6 +8,7 @@ import pytest
 SOURCE = Path(__file__).resolve().parents[1] / "src" / "robotol"
 STAGES = ["kinematics", "design", "evaluate", "analysis", "optimize", "study", "report", "paper", "cli"]
 BASE_MODULES = {"errors", "_version", "atomic", "files", "locate", "toml_text", "options", "_lazy", "compat", "display"}
+BASE_MODULES |= {"strict_json"}
 
 
 def _imported_robotol_modules(path: Path) -> set[str]:

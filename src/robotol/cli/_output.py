@@ -3,12 +3,11 @@
 from __future__ import annotations
 
 import argparse
-import json
-import math
 import sys
 from typing import Any
 
 from robotol.options import OUTPUT_FORMATS
+from robotol.strict_json import json_text
 
 FORMATS = OUTPUT_FORMATS
 
@@ -18,16 +17,6 @@ def add_format_option(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--format", choices=FORMATS, default="text", help="output format (default: text)")
 
 
-def _finite_or_none(value: Any) -> Any:
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    if isinstance(value, dict):
-        return {key: _finite_or_none(item) for key, item in value.items()}
-    if isinstance(value, list | tuple):
-        return [_finite_or_none(item) for item in value]
-    return value
-
-
 def print_json(data: Any) -> None:
-    """Print one JSON document (NaN and infinities become null, so the output is strict JSON)."""
-    sys.stdout.write(json.dumps(_finite_or_none(data), indent=2, allow_nan=False) + "\n")
+    """Print one strict-JSON document (:mod:`robotol.strict_json`: NaN is ``null``, infinities ``"inf"``/``"-inf"``)."""
+    sys.stdout.write(json_text(data))

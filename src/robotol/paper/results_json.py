@@ -10,8 +10,6 @@ Public names: ``paper_results``, ``paper_results_text``.
 
 from __future__ import annotations
 
-import json
-import math
 from typing import Any
 
 import numpy as np
@@ -24,11 +22,11 @@ from robotol.paper.comparison import (
     ImprovementComparison,
     PaperComparison,
 )
+from robotol.strict_json import json_text, json_value
 
 
-def _number(value: Any) -> float | None:
-    number = float(value)
-    return number if math.isfinite(number) else None
+def _number(value: Any) -> float | str | None:
+    return json_value(float(value))
 
 
 def _case_rows(table: CaseTableComparison) -> dict[str, Any]:
@@ -197,4 +195,4 @@ def paper_results(comparison: PaperComparison) -> dict[str, Any]:
 
 def paper_results_text(comparison: PaperComparison) -> str:
     """``results.json`` as text (strict JSON, indented, ending with a newline)."""
-    return json.dumps(paper_results(comparison), indent=2, allow_nan=False) + "\n"
+    return json_text(paper_results(comparison))

@@ -10,7 +10,6 @@ Public names: ``iso9283_tables(result)``, ``iso9283_figures(result)``, ``iso9283
 
 from __future__ import annotations
 
-import json
 import math
 import os
 from pathlib import Path
@@ -19,6 +18,7 @@ from typing import Any
 import numpy as np
 
 from robotol.atomic import atomic_directory
+from robotol.options import METRES_PER_UNIT
 from robotol.report.document import (
     Bullets,
     Document,
@@ -33,8 +33,8 @@ from robotol.report.figures import Figure, new_figure, png_bytes
 from robotol.report.format import format_number
 from robotol.report.study_report import FIGURE_DIRECTORY
 from robotol.report.tables import csv_text, markdown_table
+from robotol.strict_json import json_text
 from robotol.study.iso9283 import Iso9283StudyResult
-from robotol.study.iso9283_section import METRES_PER_UNIT
 from robotol.study.tables import Column, ResultTable
 
 _COUNT_WORDS = {1: "one", 2: "two", 3: "three", 4: "four", 5: "five"}
@@ -354,7 +354,7 @@ def iso9283_files(result: Iso9283StudyResult) -> dict[str, bytes]:
     """Every file of the ISO 9283 report, by relative path: JSON, CSV tables, figures, Markdown and HTML."""
     figures = iso9283_figures(result)
     document = iso9283_document(result, figures)
-    files = {"iso9283.json": (json.dumps(iso9283_json_data(result), indent=2, allow_nan=False) + "\n").encode()}
+    files = {"iso9283.json": json_text(iso9283_json_data(result)).encode()}
     for table in iso9283_tables(result):
         files[f"{table.name}.csv"] = csv_text(table).encode()
     for figure in figures:

@@ -1,43 +1,31 @@
-"""The typed result of a study run, its pandas tables, and its JSON round trip.
+"""The typed result of a study run and its pandas tables (its JSON round trip: :mod:`robotol.study.codec`).
 
 Units: tolerances and joint values in user units (degrees for angles, the robot's length unit for lengths);
 S/N in dB; mean squares in the response unit squared (length unit^2 or deg^2).
 
 Public names: ``StudyResult``, ``SNEstimate``, ``DeviationSpread``, ``StudyAnalysis``, ``FactorSummary``,
-``PoseSummary``, ``DesignSummary``, ``RESULT_FORMAT``, ``save_results(result, path)``, ``load_results(path)``,
-``result_to_json_data(result)``, ``result_json_text(result)``, ``result_from_json_data(data)``,
-``aggregate_sn(sn, mean_square, name)`` (the one in ``robotol.evaluate.aggregate``).
+``PoseSummary``, ``DesignSummary``, ``aggregate_sn(sn, mean_square, name)`` (the one in
+``robotol.evaluate.aggregate``); ``RESULT_FORMAT``, ``save_results``, ``load_results``, ``result_to_json_data``,
+``result_json_text``, ``result_from_json_data`` are those of :mod:`robotol.study.codec`.
 """
 
 from __future__ import annotations
 
-import dataclasses
-import json
-import math
-import os
-import types
-import typing
-from collections.abc import Sequence
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from robotol.analysis import AnovaResult, Improvement, Prediction, ResponseTable
 from robotol.analysis.identifiability import Identifiability
-from robotol.atomic import write_text_atomic
 from robotol.design.assignment import Alias
-from robotol.errors import RobotolError, StudyFileError
+from robotol.errors import RobotolError
 from robotol.evaluate.aggregate import aggregate_sn as aggregate_sn
-from robotol.evaluate.montecarlo import BLOCK_SAMPLES
 from robotol.options import RESPONSES
 from robotol.study.schema import StudyConfig
 from robotol.study.spec_result import SpecResult
 from robotol.study.tightening import DirectTighteningChoice, TighteningBasis
 from robotol.study.workspace import WorkspaceSummary
-
-RESULT_FORMAT = "robotol-study-result/1"
 
 
 @dataclass(frozen=True)
@@ -275,7 +263,7 @@ class StudyResult:
         The estimator the analysis headline uses (``[analysis] estimator``).
     spec : SpecResult or None
         The cases' yield against ``[spec]`` (``None`` without one); results.json holds it in its own form
-        (:meth:`SpecResult.to_json_data`).
+        (:mod:`robotol.study.codec`).
     workspace : WorkspaceSummary or None
         The pose sets and the per-pose, share, region and ranking view of each response (studies with
         ``[[pose_sets]]``; see :mod:`robotol.study.workspace`).
@@ -375,126 +363,22 @@ class StudyResult:
         return frames
 
 
-# --- JSON round trip -------------------------------------------------------------------------------------------
+_CODEC_NAMES = frozenset(
+    (
+        "RESULT_FORMAT",
+        "result_to_json_data",
+        "result_from_json_data",
+        "result_json_text",
+        "save_results",
+        "load_results",
+    )
+)
 
 
-def _to_json(value: Any) -> Any:
-    if isinstance(value, StudyConfig):
-        return value.to_mapping()
-    if isinstance(value, SpecResult):
-        return _to_json(value.to_json_data())
-    if dataclasses.is_dataclass(value) and not isinstance(value, type):
-        return {field.name: _to_json(getattr(value, field.name)) for field in dataclasses.fields(value)}
-    if isinstance(value, np.ndarray):
-        return _to_json(value.tolist())
-    if isinstance(value, np.generic):
-        return _to_json(value.item())
-    if isinstance(value, float):
-        if math.isnan(value):
-            return None
-        # Strict JSON has no infinity; a string keeps it exact (an F ratio over a zero error is +inf).
-        return value if math.isfinite(value) else ("inf" if value > 0 else "-inf")
-    if isinstance(value, list | tuple):
-        return [_to_json(item) for item in value]
-    if isinstance(value, dict):
-        return {str(key): _to_json(item) for key, item in value.items()}
-    return value
+def __getattr__(name: str) -> Any:
+    # The JSON round trip lives in robotol.study.codec (which imports this module); these names stay reachable here.
+    if name in _CODEC_NAMES:
+        from robotol.study import codec
 
-
-def result_to_json_data(result: StudyResult) -> dict[str, Any]:
-    """The result as strict-JSON data: NaN becomes ``null``, infinities the strings ``"inf"`` / ``"-inf"``."""
-    data = _to_json(result)
-    summary = {
-        "format": RESULT_FORMAT,
-        "robotol_version": result.robotol_version,
-        "seed": result.seed,
-        # The random-number block: with the seed it fixes every Monte Carlo number, whatever the workers.
-        "block_samples": None if result.seed is None else BLOCK_SAMPLES,
-        "study_sha256": result.sha256,
-        "evaluations": result.evaluation_counts(),
-    }
-    return {**summary, **data}
-
-
-def _nan_for_none(value: Any) -> Any:
-    if value is None:
-        return math.nan
-    if value in ("inf", "-inf"):
-        return float(value)
-    if isinstance(value, list):
-        return [_nan_for_none(item) for item in value]
-    return value
-
-
-def _array(value: Any) -> np.ndarray:
-    array = np.array(value)
-    if array.dtype == object or array.dtype.kind not in "biuf":
-        array = np.array(_nan_for_none(value), dtype=float)
-    array.setflags(write=False)
-    return array
-
-
-def _from_json(hint: Any, value: Any) -> Any:
-    origin = typing.get_origin(hint)
-    if origin in (typing.Union, types.UnionType):
-        members = [member for member in typing.get_args(hint) if member is not type(None)]
-        if value is None:
-            if type(None) in typing.get_args(hint):
-                return None
-            return _from_json(members[0], value)
-        return _from_json(members[0], value) if len(members) == 1 else value
-    if hint is StudyConfig:
-        return StudyConfig.from_mapping(value)
-    if hint is SpecResult:
-        return SpecResult.from_json_data(value)
-    if isinstance(hint, type) and dataclasses.is_dataclass(hint):
-        hints = typing.get_type_hints(hint)
-        fields = {field.name for field in dataclasses.fields(hint) if field.init}
-        return hint(**{name: _from_json(hints[name], value[name]) for name in fields if name in value})
-    if hint is np.ndarray:
-        return _array(value)
-    if hint is float:
-        return math.nan if value is None else float(value)
-    if hint is int and isinstance(value, str):
-        return value
-    if origin in (tuple, Sequence, list) or hint is tuple:
-        arguments = typing.get_args(hint)
-        item_hint = arguments[0] if arguments else Any
-        return tuple(_from_json(item_hint, item) for item in value)
-    return value
-
-
-def result_from_json_data(data: dict[str, Any]) -> StudyResult:
-    """Rebuild a :class:`StudyResult` from :func:`result_to_json_data` output."""
-    if not isinstance(data, dict) or data.get("format") != RESULT_FORMAT:
-        found = data.get("format") if isinstance(data, dict) else type(data).__name__
-        raise StudyFileError(f"not a robotol study result (format {found!r}; expected {RESULT_FORMAT!r})")
-    try:
-        return _from_json(StudyResult, data)
-    except (KeyError, TypeError, ValueError) as error:
-        if isinstance(error, RobotolError):
-            raise
-        raise StudyFileError(f"malformed study result: {type(error).__name__}: {error}") from None
-
-
-def result_json_text(result: StudyResult) -> str:
-    """The text of a results file: :func:`result_to_json_data` as indented strict JSON, ending with a newline."""
-    return json.dumps(result_to_json_data(result), indent=2, allow_nan=False) + "\n"
-
-
-def save_results(result: StudyResult, path: str | os.PathLike[str]) -> Path:
-    """Write ``result`` as strict JSON (atomically); :func:`load_results` reads it back."""
-    return write_text_atomic(path, result_json_text(result))
-
-
-def load_results(path: str | os.PathLike[str]) -> StudyResult:
-    """Read a result written by :func:`save_results`."""
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as error:
-        raise StudyFileError(f"{path}: cannot read the results file: {error}") from None
-    try:
-        data = json.loads(text)
-    except json.JSONDecodeError as error:
-        raise StudyFileError(f"{path}: malformed JSON at line {error.lineno}: {error.msg}") from None
-    return result_from_json_data(data)
+        return getattr(codec, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -7,7 +7,7 @@ spec pose per robot ("worst_pose_quantiles"), the capability index, and a
 coarse histogram of the worst-pose error (the fine one rebinned, 20 log-spaced bins per decade). Limits,
 quantiles and histogram edges are in the spec's unit.
 
-results.json form (:meth:`SpecResult.to_json_data`)::
+results.json form (written and read by :mod:`robotol.study.codec`)::
 
     "spec": {"position": {"limit": f, "unit": str, "cases": [{"case": int, "yield": f, "yield_low": f,
              "yield_high": f, "samples": int, "ppm_out": f, "per_pose": {pose: {"yield": f, "yield_low": f,
@@ -20,9 +20,7 @@ Public names: ``CAPABILITY_DEFINITION``, ``PoseYield``, ``SpecCase``, ``SpecResp
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 
@@ -36,17 +34,6 @@ CAPABILITY_DEFINITION = (
 )
 COARSE_PER_DECADE = 20
 """Bins per decade of the reported worst-pose histogram."""
-
-
-def _number(value: float) -> float | None:
-    value = float(value)
-    if math.isnan(value):
-        return None
-    return value if math.isfinite(value) else ("inf" if value > 0 else "-inf")  # type: ignore[return-value]
-
-
-def _float(value: Any) -> float:
-    return math.nan if value is None else float(value)
 
 
 @dataclass(frozen=True)
@@ -139,118 +126,6 @@ class SpecResponse:
         """The case numbered ``number`` (1-based)."""
         return self.cases[number - 1]
 
-    def to_json_data(self) -> dict[str, Any]:
-        keys = self.quantile_keys()
-
-        def quantiles(values: tuple[float, ...], maximum: float) -> dict[str, Any]:
-            return {**{key: _number(value) for key, value in zip(keys, values, strict=True)}, "max": _number(maximum)}
-
-        cases = []
-        for case in self.cases:
-            per_pose = {
-                pose.pose: {
-                    "yield": _number(pose.yield_fraction),
-                    "yield_low": _number(pose.yield_low),
-                    "yield_high": _number(pose.yield_high),
-                    "analytic_yield": _number(pose.analytic_yield),
-                    "quantiles": quantiles(pose.quantiles, pose.maximum),
-                    "capability": _number(pose.capability),
-                }
-                for pose in case.per_pose
-            }
-            cases.append(
-                {
-                    "case": case.case,
-                    "yield": _number(case.yield_fraction),
-                    "yield_low": _number(case.yield_low),
-                    "yield_high": _number(case.yield_high),
-                    "samples": case.samples,
-                    "ppm_out": _number(case.ppm_out),
-                    "per_pose": per_pose,
-                    "quantiles": quantiles(case.quantiles, case.maximum),
-                    "worst_pose_quantiles": quantiles(case.worst_pose_quantiles, case.worst_pose_maximum),
-                    "capability": _number(case.capability),
-                    "analytic_worst_pose_yield": _number(case.analytic_worst_pose_yield),
-                    "histogram": {
-                        "counts": list(case.histogram),
-                        "below": case.histogram_below,
-                        "above": case.histogram_above,
-                    },
-                }
-            )
-        return {
-            "limit": self.limit,
-            "unit": self.unit,
-            "poses": list(self.poses),
-            "confidence": self.confidence,
-            "quantile_method": self.quantile_method,
-            "quantile_resolution": self.quantile_resolution,
-            "capability_definition": self.capability_definition,
-            "histogram_edges": list(self.histogram_edges),
-            "cases": cases,
-        }
-
-    @classmethod
-    def from_json_data(cls, response: str, data: dict[str, Any]) -> SpecResponse:
-        levels = tuple(float(key) for key in data["cases"][0]["quantiles"] if key != "max") if data["cases"] else ()
-        keys = tuple(f"{level:g}" for level in levels)
-
-        def quantiles(entry: dict[str, Any]) -> tuple[tuple[float, ...], float]:
-            return tuple(_float(entry[key]) for key in keys), _float(entry["max"])
-
-        cases = []
-        for case in data["cases"]:
-            per_pose = []
-            for pose, entry in case["per_pose"].items():
-                values, maximum = quantiles(entry["quantiles"])
-                per_pose.append(
-                    PoseYield(
-                        pose=pose,
-                        yield_fraction=_float(entry["yield"]),
-                        yield_low=_float(entry["yield_low"]),
-                        yield_high=_float(entry["yield_high"]),
-                        analytic_yield=_float(entry["analytic_yield"]),
-                        quantiles=values,
-                        maximum=maximum,
-                        capability=_float(entry["capability"]),
-                    )
-                )
-            values, maximum = quantiles(case["quantiles"])
-            worst, worst_maximum = quantiles(case["worst_pose_quantiles"])
-            cases.append(
-                SpecCase(
-                    case=int(case["case"]),
-                    yield_fraction=_float(case["yield"]),
-                    yield_low=_float(case["yield_low"]),
-                    yield_high=_float(case["yield_high"]),
-                    samples=int(case["samples"]),
-                    ppm_out=_float(case["ppm_out"]),
-                    per_pose=tuple(per_pose),
-                    quantiles=values,
-                    maximum=maximum,
-                    worst_pose_quantiles=worst,
-                    worst_pose_maximum=worst_maximum,
-                    capability=_float(case["capability"]),
-                    analytic_worst_pose_yield=_float(case["analytic_worst_pose_yield"]),
-                    histogram=tuple(int(value) for value in case["histogram"]["counts"]),
-                    histogram_below=int(case["histogram"]["below"]),
-                    histogram_above=int(case["histogram"]["above"]),
-                )
-            )
-        return cls(
-            response=response,
-            limit=float(data["limit"]),
-            unit=str(data["unit"]),
-            poses=tuple(data["poses"]),
-            confidence=float(data["confidence"]),
-            quantile_levels=levels,
-            quantile_method=str(data["quantile_method"]),
-            quantile_resolution=float(data["quantile_resolution"]),
-            capability_definition=str(data["capability_definition"]),
-            histogram_edges=tuple(float(value) for value in data["histogram_edges"]),
-            cases=tuple(cases),
-        )
-
 
 @dataclass(frozen=True)
 class SpecResult:
@@ -261,15 +136,6 @@ class SpecResult:
     def response(self, name: str) -> SpecResponse | None:
         """The response's spec result, or ``None`` when it has no limit."""
         return next((item for item in self.responses if item.response == name), None)
-
-    def to_json_data(self) -> dict[str, Any]:
-        """The results.json ``"spec"`` object, keyed by response."""
-        return {item.response: item.to_json_data() for item in self.responses}
-
-    @classmethod
-    def from_json_data(cls, data: dict[str, Any]) -> SpecResult:
-        """Read :meth:`to_json_data` back."""
-        return cls(tuple(SpecResponse.from_json_data(name, entry) for name, entry in data.items()))
 
 
 def _coarse_histogram(population: PopulationStatistics) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
