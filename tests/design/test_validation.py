@@ -64,3 +64,15 @@ def test_the_helpers_return_python_ints() -> None:
     assert all(type(count) is int for count in level_counts([np.int32(2), 3.0]))
     assert factor_pairs([(1, 0), (0, 1), (2.0, 1)], 3) == ((0, 1), (1, 2))
     assert column_indices([np.int64(4), 2.0]) == (4, 2)
+
+
+def test_pose_set_counts_and_array_levels_are_not_truncated() -> None:
+    from robotol.design.pose_sets import grid_points, sample_points
+
+    assert grid_points([0.0, 0.0], [1.0, 1.0], (2, 3.0)).shape == (6, 2)
+    with pytest.raises(DesignError, match=r"whole number >= 1 of points per axis; got \[2, 2.5\]"):
+        grid_points([0.0, 0.0], [1.0, 1.0], (2, 2.5))
+    with pytest.raises(DesignError, match="whole number >= 1 of points"):
+        sample_points([0.0], [1.0], 2.5, method="sobol", seed=1)  # type: ignore[arg-type]
+    with pytest.raises(DesignError, match="level counts must be whole numbers"):
+        OrthogonalArray("L4(2^3)", np.array([[0, 0, 0], [0, 1, 1], [1, 0, 1], [1, 1, 0]]), (2, 2, 2.5))  # type: ignore[arg-type]

@@ -9,12 +9,13 @@ from __future__ import annotations
 
 import itertools
 import re
+import typing
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from robotol.design.validation import column_indices
+from robotol.design.validation import column_indices, whole_number
 from robotol.errors import DesignError
 
 _NAME_PATTERN = re.compile(r"^L(\d+)\((\d+\^\d+(?: \d+\^\d+)*)\)$")
@@ -72,7 +73,10 @@ class OrthogonalArray:
         table = np.array(self.table, dtype=np.int64, copy=True)
         if table.ndim != 2 or table.shape[0] < 1 or table.shape[1] < 1:
             raise DesignError(f"array {self.name!r}: table must be 2-D (runs, columns), got shape {table.shape}")
-        levels = tuple(int(level) for level in self.levels)
+        counts = tuple(whole_number(level) for level in self.levels)
+        if None in counts:
+            raise DesignError(f"array {self.name!r}: level counts must be whole numbers, got {list(self.levels)}")
+        levels = typing.cast(tuple[int, ...], counts)
         if len(levels) != table.shape[1]:
             raise DesignError(f"array {self.name!r}: {len(levels)} level counts for {table.shape[1]} columns")
         if any(level < 2 for level in levels):

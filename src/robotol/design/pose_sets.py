@@ -26,6 +26,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from robotol.compat import generator_keyword
+from robotol.design.validation import whole_number
 from robotol.errors import DesignError, UnreachablePoseError
 from robotol.files import decode_text, parse_number, parse_number_cells, read_bounded
 from robotol.kinematics.inverse import inverse_kinematics
@@ -57,10 +58,11 @@ def _axis_values(low: float, high: float, points: int) -> np.ndarray:
 
 
 def _points_per_axis(points, dimension: int) -> np.ndarray:
-    counts = np.broadcast_to(np.asarray(points, dtype=int), (dimension,))
-    if np.any(counts < 1):
-        raise DesignError(f"a grid needs at least 1 point per axis; got {counts.tolist()}")
-    return counts
+    given = np.asarray(points, dtype=object).reshape(-1).tolist()
+    counts = [whole_number(value) for value in given]
+    if any(count is None or count < 1 for count in counts):
+        raise DesignError(f"a grid needs a whole number >= 1 of points per axis; got {given}")
+    return np.broadcast_to(np.array(counts, dtype=int), (dimension,))
 
 
 def grid_points(lower, upper, points: int | tuple[int, ...]) -> np.ndarray:
@@ -103,8 +105,10 @@ def sample_points(lower, upper, count: int, *, method: str, seed: int) -> np.nda
     ``method``: ``"sobol"`` or ``"latin-hypercube"``. Degenerate axes (lower = upper) take their one value.
     """
     low, high = _bounds(lower, upper)
-    if count < 1:
-        raise DesignError(f"a sample needs at least 1 point; got {count}")
+    number = whole_number(count)
+    if number is None or number < 1:
+        raise DesignError(f"a sample needs a whole number >= 1 of points; got {count!r}")
+    count = number
     if method not in ("sobol", "latin-hypercube"):
         raise DesignError(f"unknown sampling method {method!r}; valid: sobol, latin-hypercube")
     from scipy.stats import qmc  # imported here: scipy.stats takes about 0.35 s to import
