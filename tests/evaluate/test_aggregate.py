@@ -9,7 +9,8 @@ import robotol.evaluate.results
 import robotol.optimize.model
 import robotol.optimize.run
 import robotol.study.result
-from robotol.errors import UnknownNameError
+import robotol.study.workspace
+from robotol.errors import RobotolError, UnknownNameError
 from robotol.evaluate.aggregate import aggregate_mean_square, aggregate_sn
 from robotol.evaluate.sn import sn_from_mean_square
 from robotol.optimize.model import MeanSquareModel
@@ -37,7 +38,15 @@ def test_an_unknown_aggregate_lists_the_choices() -> None:
         aggregate_mean_square(MEAN_SQUARE, "mean")  # type: ignore[arg-type]
 
 
+def test_the_mean_and_the_worst_need_only_the_sn() -> None:
+    np.testing.assert_array_equal(aggregate_sn(SN, None, "worst"), aggregate_sn(SN, MEAN_SQUARE, "worst"))
+    np.testing.assert_array_equal(aggregate_sn(SN[0], None, "mean"), -10.0)
+    with pytest.raises(RobotolError, match="pooled aggregate over poses needs the mean squares"):
+        aggregate_sn(SN, None, "pooled")
+
+
 def test_every_caller_holds_the_one_function() -> None:
+    assert robotol.study.workspace.aggregate_sn is aggregate_sn
     assert robotol.evaluate.results.aggregate_sn is aggregate_sn
     assert robotol.study.result.aggregate_sn is aggregate_sn
     assert robotol.optimize.model.aggregate_mean_square is aggregate_mean_square

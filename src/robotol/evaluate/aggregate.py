@@ -6,7 +6,8 @@
   the poses).
 
 The poses are the last axis. Every stage that aggregates (the estimates, the study's analysis and tightening, the
-allocation's mean-square model and its Monte Carlo confirmation) calls these two functions.
+workspace's regions and rankings, the allocation's mean-square model and its Monte Carlo confirmation) calls these
+two functions.
 
 Public names: ``aggregate_sn``, ``aggregate_mean_square``.
 """
@@ -15,6 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from robotol.errors import RobotolError
 from robotol.evaluate.sn import sn_from_mean_square
 from robotol.options import POSE_AGGREGATES, TARGET_AGGREGATES, PoseAggregate, TargetAggregate, checked_choice
 
@@ -31,13 +33,16 @@ def aggregate_mean_square(mean_square: np.ndarray, aggregate: TargetAggregate) -
     return np.mean(values, axis=-1)
 
 
-def aggregate_sn(sn: np.ndarray, mean_square: np.ndarray, aggregate: PoseAggregate) -> np.ndarray:
+def aggregate_sn(sn: np.ndarray, mean_square: np.ndarray | None, aggregate: PoseAggregate) -> np.ndarray:
     """S/N (...) in dB aggregated over the poses (the last axis) of ``sn`` and ``mean_square`` (..., P).
 
     ``sn`` is ``-10 log10(mean_square)``; both are taken so that the mean of the S/N and the S/N of the pooled mean
-    square come from the values the estimator reported.
+    square come from the values the estimator reported. ``mean_square`` may be ``None`` for ``"mean"`` and
+    ``"worst"``, which need only the S/N.
     """
     name = checked_choice("aggregate", aggregate, POSE_AGGREGATES)
+    if name == "pooled" and mean_square is None:
+        raise RobotolError("the pooled aggregate over poses needs the mean squares, not only the S/N")
     if name == "mean":
         return np.mean(np.asarray(sn, dtype=float), axis=-1)
     if name == "worst":

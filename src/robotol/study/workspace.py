@@ -23,6 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from robotol.analysis import response_table
+from robotol.evaluate.aggregate import aggregate_sn
 
 
 @dataclass(frozen=True, eq=False)
@@ -263,10 +264,10 @@ def _regions(
                 low=region_low,
                 high=region_high,
                 poses=int(members.sum()),
-                mean_sn=float(np.mean(sn)),
-                worst_sn=float(np.min(sn)),
+                mean_sn=float(aggregate_sn(sn, None, "mean")),
+                worst_sn=float(aggregate_sn(sn, None, "worst")),
                 share_above=None if threshold is None else _share(sn >= threshold),
-                ranking=_ranking(levels, per_case.mean(axis=1), names, label),
+                ranking=_ranking(levels, aggregate_sn(per_case, None, "mean"), names, label),
             )
         )
     return regions
@@ -332,7 +333,7 @@ def workspace_summary(resolved, estimates: Sequence) -> WorkspaceSummary:
             regions.extend(_regions(item, sn_all, case, item_columns, levels, names, threshold, bins))
         worst = int(np.argmin(sn))
         ranking_worst = _ranking(levels, sn_all[:, columns[worst]], names, f"worst pose {pose_names[worst]}")
-        ranking_mean = _ranking(levels, sn_all[:, columns].mean(axis=1), names, "mean")
+        ranking_mean = _ranking(levels, aggregate_sn(sn_all[:, columns], None, "mean"), names, "mean")
         agree = all(
             ranking.factors == ranking_mean.factors for ranking in (ranking_worst, *(r.ranking for r in regions))
         )
