@@ -9,8 +9,9 @@ API, and its error lists the valid choices.
 Public names: the types ``SNKind``, ``Estimator``, ``Response``, ``Measure``, ``OrientationMetric``,
 ``Distribution``, ``PoseAggregate``, ``TargetAggregate``, ``TargetKind``, ``YieldReading``, ``AllocationMethod``,
 ``ImprovementMeasure``, ``OutputFormat``, ``PoseSetMethod``, ``LengthUnit``, ``JointNoiseKind``, ``MeasuredData``,
-``LimitAction`` and their value tuples (``SN_KINDS``, ``ESTIMATORS``, ...); ``METRES_PER_UNIT``; ``checked_choice``;
-``DEFAULT_SEARCH_LIMIT`` (placements tried per array when choosing or placing on an orthogonal array).
+``Convention``, ``LimitAction`` and their value tuples (``SN_KINDS``, ``ESTIMATORS``, ...); ``METRES_PER_UNIT``;
+``checked_choice``; ``DEFAULT_SEARCH_LIMIT`` (placements tried per array when choosing or placing on an orthogonal
+array).
 """
 
 from __future__ import annotations
@@ -87,6 +88,10 @@ JOINT_NOISE_KINDS: tuple[str, ...] = get_args(JointNoiseKind)
 MeasuredData = Literal["sn", "raw"]
 """What the ANOVA of measured data analyses: the per-run S/N, or the raw responses."""
 MEASURED_DATA: tuple[str, ...] = get_args(MeasuredData)
+
+Convention = Literal["standard", "modified", "urdf"]
+"""How a robot's links are described: standard or modified (Craig) Denavit-Hartenberg, or a URDF chain."""
+CONVENTIONS: tuple[str, ...] = get_args(Convention)
 
 LimitAction = Literal["error", "continue"]
 """What an array search that hit its limit does: raise, or move on to larger arrays."""

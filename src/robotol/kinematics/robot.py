@@ -25,11 +25,12 @@ then tool (:meth:`Robot.parameter_names`).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Literal
 
 import numpy as np
 
 from robotol.errors import KinematicsError
+from robotol.options import CONVENTIONS as CONVENTIONS
+from robotol.options import Convention as Convention
 
 PARAMETER_KINDS = ("theta", "d", "a", "alpha")
 """Names of the four DH parameters of a link, in the column order of :attr:`Robot.dh`."""
@@ -42,10 +43,7 @@ FRAME_KINDS = ("x", "y", "z", "roll", "pitch", "yaw")
 
 FRAMES = ("base", "tool")
 
-CONVENTIONS = ("standard", "modified", "urdf")
 JOINT_TYPES = ("revolute", "prismatic")
-
-Convention = Literal["standard", "modified", "urdf"]
 
 _ANGLE_KINDS = frozenset({"theta", "alpha", "roll", "pitch", "yaw", "axis_a", "axis_b"})
 
