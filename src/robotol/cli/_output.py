@@ -9,12 +9,10 @@ from typing import Any
 from robotol.options import OUTPUT_FORMATS
 from robotol.strict_json import json_text
 
-FORMATS = OUTPUT_FORMATS
-
 
 def add_format_option(parser: argparse.ArgumentParser) -> None:
     """Add ``--format text|json`` to a subcommand parser."""
-    parser.add_argument("--format", choices=FORMATS, default="text", help="output format (default: text)")
+    parser.add_argument("--format", choices=OUTPUT_FORMATS, default="text", help="output format (default: text)")
 
 
 def print_json(data: Any) -> None:

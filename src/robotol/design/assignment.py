@@ -42,7 +42,6 @@ from robotol.options import LIMIT_ACTIONS
 from robotol.options import LimitAction as LimitAction
 
 PlacementKind = Literal["column", "dummy", "merged"]
-_LIMIT_ACTIONS = LIMIT_ACTIONS
 _TOLERANCE = 1e-9
 # Pools up to this many candidates get every interaction with a placed partner computed at once.
 _WHOLE_POOL = 400
@@ -195,8 +194,8 @@ def choose_array(
         If no catalogue array fits (the message says why), or if the search of a smaller array hit
         ``search_limit`` and ``on_limit`` is ``"error"``.
     """
-    if on_limit not in _LIMIT_ACTIONS:
-        raise DesignError(f"on_limit must be one of {', '.join(_LIMIT_ACTIONS)}, got {on_limit!r}")
+    if on_limit not in LIMIT_ACTIONS:
+        raise DesignError(f"on_limit must be one of {', '.join(LIMIT_ACTIONS)}, got {on_limit!r}")
     if int(search_limit) < 1:
         raise DesignError(f"search_limit must be a positive number of placements, got {search_limit}")
     counts, pairs = _validated(levels, interactions)

@@ -49,9 +49,8 @@ from robotol.evaluate.budget import DEFAULT_MEMORY_BYTES, bytes_per_evaluation, 
 from robotol.evaluate.distributions import check_distribution, standard_multipliers
 from robotol.evaluate.poses import NominalPoses
 from robotol.kinematics import forward_kinematics, rpy_angles, wrap_angle
-from robotol.options import JOINT_NOISE_KINDS, JointNoiseKind
+from robotol.options import JOINT_NOISE_KINDS
 
-NoiseKind = JointNoiseKind
 NOISE_KINDS = JOINT_NOISE_KINDS
 BLOCK_ROBOTS = 64
 """Units per random-number block; the unit of chunking."""

@@ -6,7 +6,7 @@ and ``"geodesic"`` (the angle of the rotation from nominal to actual); both in d
 
 Public names
 ------------
-``ResponseKind``, ``RESPONSE_KINDS``, ``OrientationMetric``, ``ORIENTATION_METRICS``;
+``RESPONSE_KINDS``, ``OrientationMetric``, ``ORIENTATION_METRICS`` (from ``robotol.options``);
 ``check_response(response, orientation_metric) -> (response, metric or None)``;
 ``response_unit(robot, response) -> str``;
 ``response_errors(poses, pose_batch, response, orientation_metric="rpy") -> ndarray (..., P)``.
@@ -19,10 +19,9 @@ import numpy as np
 from robotol.evaluate.poses import NominalPoses
 from robotol.kinematics import Pose, position_error, rotation_angle, rpy_error_deg
 from robotol.options import ORIENTATION_METRICS as ORIENTATION_METRICS
-from robotol.options import RESPONSES, Response, checked_choice
+from robotol.options import RESPONSES, checked_choice
 from robotol.options import OrientationMetric as OrientationMetric
 
-ResponseKind = Response
 RESPONSE_KINDS = RESPONSES
 
 

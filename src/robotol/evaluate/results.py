@@ -12,7 +12,7 @@ Every estimator returns a frozen result with the same core fields, so the later 
 Public names
 ------------
 ``Estimate`` (the common fields), ``TaguchiEstimate``, ``MonteCarloEstimate``, ``AnalyticEstimate``;
-``EstimatorName``, ``ESTIMATOR_NAMES``.
+``ESTIMATOR_NAMES`` (``robotol.options.ESTIMATORS``).
 """
 
 from __future__ import annotations
@@ -23,9 +23,8 @@ import numpy as np
 
 from robotol.evaluate.aggregate import aggregate_sn
 from robotol.evaluate.population import PopulationStatistics
-from robotol.options import ESTIMATORS, Estimator, PoseAggregate
+from robotol.options import ESTIMATORS, PoseAggregate
 
-EstimatorName = Estimator
 ESTIMATOR_NAMES = ESTIMATORS
 
 

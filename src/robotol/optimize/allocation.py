@@ -34,9 +34,8 @@ from robotol.evaluate.engine import run_tasks
 from robotol.evaluate.sn import sn_from_mean_square
 from robotol.optimize.costs import FactorCost
 from robotol.optimize.model import MeanSquareModel, Target
-from robotol.options import ALLOCATION_METHODS, AllocationMethod, checked_choice
+from robotol.options import ALLOCATION_METHODS, checked_choice
 
-Method = AllocationMethod
 METHODS = ALLOCATION_METHODS
 DEFAULT_MAX_COMBINATIONS = 100_000
 HARD_MAX_COMBINATIONS = 10_000_000

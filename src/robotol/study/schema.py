@@ -294,8 +294,6 @@ def _check_reference_case(value: Any) -> int | str | None:
     raise ValueError(f'got {value!r}; allowed: a case number >= 1 or "loosest"')
 
 
-AnalysisEstimator = Estimator
-Aggregate = PoseAggregate
 Interactions = tuple[tuple[Name, Name], ...]
 PoolTerms = tuple[Annotated[str, Field(min_length=1)], ...]
 TieTolerance = Annotated[float, Field(ge=0.0, le=10.0, allow_inf_nan=False)]
@@ -320,8 +318,8 @@ class AnalysisOverrideSection(_Section):
     but not for position must not be pooled for both.
     """
 
-    estimator: AnalysisEstimator | None = None
-    aggregate: Aggregate | None = None
+    estimator: Estimator | None = None
+    aggregate: PoseAggregate | None = None
     interactions: Interactions | None = None
     pool: PoolTerms | None = None
     auto_pool: bool | None = None
@@ -351,8 +349,8 @@ class AnalysisSection(_Section):
     merges them.
     """
 
-    estimator: AnalysisEstimator | None = None
-    aggregate: Aggregate = "mean"
+    estimator: Estimator | None = None
+    aggregate: PoseAggregate = "mean"
     interactions: Interactions = ()
     pool: PoolTerms = ()
     auto_pool: bool = False

@@ -48,8 +48,6 @@ SetEvaluation = Callable[[str, np.ndarray], tuple[np.ndarray, int]]
 """``evaluate(estimator, levels)``: the aggregated S/N (m,) of the sets at 0-based ``levels`` (m, F), and the
 kinematics evaluations it made."""
 
-_ORDER = ESTIMATORS
-
 
 @dataclass(frozen=True)
 class TightenedSet:
@@ -286,7 +284,7 @@ def direct_tightening(
     reported_rows += [level_rows(tied) for tied, _ in best_sets]
     reported_rows.append(np.asarray(best_levels, dtype=int).reshape(1, count))
     every_row = np.concatenate(reported_rows)
-    shown = tuple(name for name in _ORDER if name in estimators or name == "analytic")
+    shown = tuple(name for name in ESTIMATORS if name in estimators or name == "analytic")
     unique_rows = len({tuple(int(level) for level in row) for row in every_row})
     montecarlo_ok = montecarlo_cost is not None and (in_design or montecarlo_cost * unique_rows <= MONTECARLO_BUDGET)
     try:
