@@ -9,7 +9,9 @@ fields registers its own pair with :func:`register_codec` (the study configurati
 result: keyed by response, quantiles by level).
 
 Adding a field to a result type is therefore one line in the class: give it a default (``None`` for an optional
-part) so that older files load, and make its type a dataclass of such values, or register its codec here.
+part) so that older files load, and make its type a dataclass of such values (its hints resolvable at run time), or
+register its codec here. A field typed as a union of several classes (``A | B``) cannot be told apart from its
+data: register a codec for the class that holds it, or give the union one class.
 
 Public names: ``RESULT_FORMAT``, ``to_dict(value)``, ``from_dict(kind, data)``, ``register_codec(kind, to_dict,
 from_dict)``, ``result_to_json_data(result)``, ``result_from_json_data(data)``, ``result_json_text(result)``,
