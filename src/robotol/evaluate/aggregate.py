@@ -41,10 +41,10 @@ def aggregate_sn(sn: np.ndarray, mean_square: np.ndarray | None, aggregate: Pose
     ``"worst"``, which need only the S/N.
     """
     name = checked_choice("aggregate", aggregate, POSE_AGGREGATES)
-    if name == "pooled" and mean_square is None:
-        raise RobotolError("the pooled aggregate over poses needs the mean squares, not only the S/N")
     if name == "mean":
         return np.mean(np.asarray(sn, dtype=float), axis=-1)
     if name == "worst":
         return np.min(np.asarray(sn, dtype=float), axis=-1)
+    if mean_square is None:
+        raise RobotolError("the pooled aggregate over poses needs the mean squares, not only the S/N")
     return sn_from_mean_square(aggregate_mean_square(mean_square, "pooled"))
