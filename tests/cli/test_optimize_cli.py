@@ -163,7 +163,7 @@ def test_rhino_position_study_ranks_theta4_first_and_widens_theta5(capsys, tmp_p
         and "theta5" in data["no_effect"]
         and "theta5" not in data["widenable"]
     )
-    assert data["widening_limits"]["theta5"] is None  # no limit (JSON null for infinity)
+    assert data["widening_limits"]["theta5"] == "inf"  # no limit: an infinity, written as results.json writes it
 
 
 def test_auto_with_bounds_and_no_grades_searches_within_the_bounds(tmp_path, capsys):
