@@ -4,7 +4,6 @@ estimate its run time on N workers."""
 from __future__ import annotations
 
 import argparse
-import math
 from typing import TYPE_CHECKING
 
 from robotol.cli._engine import add_engine_options, chosen_workers
@@ -85,7 +84,7 @@ def validate_command(arguments: argparse.Namespace) -> int:
                 "pose": item.pose,
                 "pitch_deg": item.pitch_deg,
                 "margin_deg": item.margin_deg,
-                "inflation": item.inflation if math.isfinite(item.inflation) else None,
+                "inflation": item.inflation,
             }
             for item in flagged
         ]
