@@ -41,6 +41,7 @@ from robotol.errors import DesignError, RobotolError
 
 if TYPE_CHECKING:
     from robotol.design.factors import ToleranceFactor
+from robotol.options import ESTIMATORS
 
 EXHAUSTIVE_LIMIT = 12
 """Up to this many factors every one of the 2^F tightened sets is ranked; beyond it, greedy forward selection."""
@@ -59,8 +60,6 @@ SetEvaluation = Callable[[str, np.ndarray], tuple[np.ndarray, int]]
 kinematics evaluations that cost (reported in :attr:`TighteningBasis.evaluations`). Set i puts factor j at its
 candidate tolerance ``factors[j].tolerances[levels[i, j]]``; ``levels`` is an int array (m, F). Each set is asked
 for at most once per estimator."""
-
-_ORDER = ("taguchi", "montecarlo", "analytic")
 
 
 @dataclass(frozen=True)
@@ -298,7 +297,7 @@ def direct_tightening(
     reported_rows += [level_rows(tied) for tied, _ in best_sets]
     reported_rows.append(np.asarray(best_levels, dtype=int).reshape(1, count))
     every_row = np.concatenate(reported_rows)
-    shown = tuple(name for name in _ORDER if name in estimators or name == "analytic")
+    shown = tuple(name for name in ESTIMATORS if name in estimators or name == "analytic")
     unique_rows = len({tuple(int(level) for level in row) for row in every_row})
     montecarlo_ok = montecarlo_cost is not None and (in_design or montecarlo_cost * unique_rows <= MONTECARLO_BUDGET)
     try:
@@ -386,8 +385,8 @@ def _checked_inputs(
             f"level {int(levels[:, column].max())} found (levels are 0-based)"
         )
     for name in (chooser, *estimators, *design_sn):
-        if name not in _ORDER:
-            raise DesignError(f"estimator {name!r}: expected one of {', '.join(_ORDER)}")
+        if name not in ESTIMATORS:
+            raise DesignError(f"estimator {name!r}: expected one of {', '.join(ESTIMATORS)}")
     for name, values in design_sn.items():
         if np.shape(values) != (levels.shape[0],):
             raise DesignError(

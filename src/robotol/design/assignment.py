@@ -26,22 +26,22 @@ from __future__ import annotations
 
 import functools
 import itertools
-import math
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Literal, SupportsFloat, SupportsIndex
+from typing import Literal
 
 import numpy as np
 
 from robotol.design.arrays import OrthogonalArray
 from robotol.design.catalogue import catalogue_names, galois_field, get_array, regular_generators, regular_parameters
 from robotol.design.interactions import contrast_basis, product_basis, spaces_overlap
+from robotol.design.validation import factor_pairs, level_counts
 from robotol.errors import DesignError
 from robotol.options import DEFAULT_SEARCH_LIMIT as DEFAULT_SEARCH_LIMIT
+from robotol.options import LIMIT_ACTIONS
+from robotol.options import LimitAction as LimitAction
 
 PlacementKind = Literal["column", "dummy", "merged"]
-LimitAction = Literal["error", "continue"]
-_LIMIT_ACTIONS = ("error", "continue")
 _TOLERANCE = 1e-9
 # Pools up to this many candidates get every interaction with a placed partner computed at once.
 _WHOLE_POOL = 400
@@ -162,52 +162,9 @@ def _label(factors: Sequence[int]) -> str:
     return "x".join(f"F{factor + 1}" for factor in factors)
 
 
-def _whole_number(value: object) -> int | None:
-    # Accept ints and integral floats (numpy scalars included); refuse bools, text, NaN and fractions.
-    if isinstance(value, bool | str | bytes) or not isinstance(value, SupportsFloat | SupportsIndex):
-        return None
-    try:
-        number = float(value)
-    except (TypeError, ValueError):
-        return None
-    if not math.isfinite(number) or not number.is_integer():
-        return None
-    return int(number)
-
-
 def _validated(levels: Sequence[int], interactions: Sequence[Sequence[int]]) -> tuple[tuple[int, ...], tuple]:
-    if isinstance(levels, str | bytes) or not isinstance(levels, Sequence | np.ndarray):
-        raise DesignError(f"factor levels must be a list of counts >= 2, got {levels!r}")
-    counts: list[int] = []
-    for level in levels:
-        count = _whole_number(level)
-        if count is None or count < 2:
-            raise DesignError(f"factor levels must be one or more counts >= 2, got {list(levels)}")
-        counts.append(count)
-    if not counts:
-        raise DesignError(f"factor levels must be one or more counts >= 2, got {list(levels)}")
-    if isinstance(interactions, str | bytes) or not isinstance(interactions, Sequence | np.ndarray):
-        raise DesignError(f"interactions must be a list of factor pairs, got {interactions!r}")
-    pairs: list[tuple[int, int]] = []
-    for pair in interactions:
-        members = (
-            None
-            if isinstance(pair, str | bytes) or not isinstance(pair, Sequence | np.ndarray)
-            else tuple(_whole_number(value) for value in pair)
-        )
-        if members is None or len(members) != 2:
-            raise DesignError(f"interaction {pair!r}: expected a pair of 0-based factor numbers")
-        first, second = members
-        if first is None or second is None:
-            raise DesignError(f"interaction {pair!r}: expected a pair of 0-based factor numbers")
-        if first == second or not (0 <= first < len(counts) and 0 <= second < len(counts)):
-            raise DesignError(
-                f"interaction {first + 1}x{second + 1} must join two different factors among 1 .. {len(counts)}"
-            )
-        ordered = (min(first, second), max(first, second))
-        if ordered not in pairs:
-            pairs.append(ordered)
-    return tuple(counts), tuple(pairs)
+    counts = level_counts(levels)
+    return counts, factor_pairs(interactions, len(counts))
 
 
 def choose_array(
@@ -237,8 +194,8 @@ def choose_array(
         If no catalogue array fits (the message says why), or if the search of a smaller array hit
         ``search_limit`` and ``on_limit`` is ``"error"``.
     """
-    if on_limit not in _LIMIT_ACTIONS:
-        raise DesignError(f"on_limit must be one of {', '.join(_LIMIT_ACTIONS)}, got {on_limit!r}")
+    if on_limit not in LIMIT_ACTIONS:
+        raise DesignError(f"on_limit must be one of {', '.join(LIMIT_ACTIONS)}, got {on_limit!r}")
     if int(search_limit) < 1:
         raise DesignError(f"search_limit must be a positive number of placements, got {search_limit}")
     counts, pairs = _validated(levels, interactions)

@@ -39,7 +39,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Literal, get_args
+from typing import Any
 
 import numpy as np
 
@@ -51,9 +51,9 @@ from robotol.evaluate.budget import DEFAULT_MEMORY_BYTES, bytes_per_evaluation, 
 from robotol.evaluate.distributions import check_distribution, standard_multipliers
 from robotol.evaluate.poses import NominalPoses
 from robotol.kinematics import forward_kinematics, rpy_angles, wrap_angle
+from robotol.options import JOINT_NOISE_KINDS
 
-NoiseKind = Literal["none", "normal", "uniform", "quantisation"]
-NOISE_KINDS: tuple[str, ...] = get_args(NoiseKind)
+NOISE_KINDS = JOINT_NOISE_KINDS
 BLOCK_ROBOTS = 64
 """Units per random-number block; the unit of chunking."""
 DEFAULT_CYCLES = 30

@@ -12,7 +12,7 @@ Every estimator returns a frozen result with the same core fields, so the later 
 Public names
 ------------
 ``Estimate`` (the common fields), ``TaguchiEstimate``, ``MonteCarloEstimate``, ``AnalyticEstimate``;
-``EstimatorName``, ``ESTIMATOR_NAMES``.
+``EstimatorName``, ``ESTIMATOR_NAMES`` (``robotol.options.ESTIMATORS``).
 
 Every estimate has a short ``repr``, an HTML view, and ``to_frame()``: one row per case and pose with columns
 ``case`` (1-based), ``pose`` (name), one column per toleranced parameter (the case's tolerance, radians or the
@@ -23,17 +23,17 @@ the units are in ``frame.attrs["units"]``. Its arrays are read-only.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, Literal, get_args
+from typing import Any
 
 import numpy as np
 
 from robotol.display import Displayed, frame_from_columns, freeze_arrays
+from robotol.evaluate.aggregate import aggregate_sn
 from robotol.evaluate.population import PopulationStatistics
-from robotol.evaluate.sn import sn_from_mean_square
 from robotol.kinematics.robot import parameter_is_angle
+from robotol.options import ESTIMATORS, PoseAggregate
 
-EstimatorName = Literal["taguchi", "montecarlo", "analytic"]
-ESTIMATOR_NAMES: tuple[str, ...] = get_args(EstimatorName)
+ESTIMATOR_NAMES = ESTIMATORS
 
 
 @dataclass(frozen=True, eq=False, repr=False)
@@ -89,17 +89,21 @@ class Estimate(Displayed):
     @property
     def sn_mean(self) -> np.ndarray:
         """(cases,) mean over poses of the per-pose S/N, dB."""
-        return np.mean(self.sn, axis=1)
+        return aggregate_sn(self.sn, self.mean_square, "mean")
 
     @property
     def sn_worst(self) -> np.ndarray:
         """(cases,) the worst (lowest) per-pose S/N, dB."""
-        return np.min(self.sn, axis=1)
+        return aggregate_sn(self.sn, self.mean_square, "worst")
 
     @property
     def sn_pooled(self) -> np.ndarray:
         """(cases,) -10 log10 of the mean square averaged over poses, dB."""
-        return sn_from_mean_square(np.mean(self.mean_square, axis=1))
+        return aggregate_sn(self.sn, self.mean_square, "pooled")
+
+    def aggregate(self, name: PoseAggregate) -> np.ndarray:
+        """(cases,) the S/N aggregated over poses as ``name`` says (``"mean"``, ``"worst"`` or ``"pooled"``), dB."""
+        return aggregate_sn(self.sn, self.mean_square, name)
 
     def __post_init__(self) -> None:
         freeze_arrays(self)

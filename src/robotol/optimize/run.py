@@ -28,6 +28,7 @@ from robotol.design.inner import InnerDesign
 from robotol.design.noise import NoisePlan
 from robotol.display import Displayed, frame_from_columns, freeze_arrays
 from robotol.errors import RobotolError
+from robotol.evaluate.aggregate import aggregate_mean_square
 from robotol.evaluate.montecarlo import montecarlo_estimate
 from robotol.evaluate.poses import NominalPoses
 from robotol.evaluate.sn import sn_from_mean_square
@@ -249,11 +250,6 @@ class OptimizationResult(Displayed):
         return frame_from_columns("OptimizationResult.to_frame", columns, {"contribution": "fraction"})
 
 
-def _aggregate(mean_square: np.ndarray, aggregate: str) -> np.ndarray:
-    """The mean square aggregated over poses (the last axis): the largest (``"worst"``) or the pooled mean."""
-    return mean_square.max(axis=-1) if aggregate == "worst" else mean_square.mean(axis=-1)
-
-
 def confirm_by_montecarlo(
     robot,
     poses: NominalPoses,
@@ -278,7 +274,7 @@ def confirm_by_montecarlo(
         progress=progress,
         executor=executor,
     )
-    mean_square = float(_aggregate(estimate.mean_square[0], target.aggregate))
+    mean_square = float(aggregate_mean_square(estimate.mean_square[0], target.aggregate))
     return MonteCarloConfirmation(
         sn_db=float(sn_from_mean_square(mean_square)),
         rms_error=math.sqrt(mean_square),
@@ -311,7 +307,7 @@ def taguchi_anova_importance(
         orientation_metric=settings.orientation_metric,
         executor=executor,
     )
-    mean_square = _aggregate(estimate.mean_square, aggregate)
+    mean_square = aggregate_mean_square(estimate.mean_square, aggregate)
     names = tuple(inner.parameters)
     table = anova(inner.levels, sn_from_mean_square(mean_square), names)
     return anova_importance(table, names)
