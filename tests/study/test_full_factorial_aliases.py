@@ -1,5 +1,5 @@
 """A full factorial has no aliases: validate does not describe them (that cost minutes and gigabytes at 18 factors),
-nor fit placeholder ANOVAs to find aliasing it cannot have; orthogonal arrays are still described."""
+nor build ANOVA models to find aliasing it cannot have; orthogonal arrays are still described."""
 
 import types
 
@@ -45,8 +45,8 @@ def test_twenty_factor_full_factorial_placement_is_not_described(monkeypatch):
 def test_validate_on_a_full_factorial_skips_the_alias_search_and_fits(monkeypatch, tmp_path, capsys):
     monkeypatch.setattr(resolve_module, "describe_placement", _refuse)
     calls = []
-    real_anova = resolve_module.anova
-    monkeypatch.setattr(resolve_module, "anova", lambda *a, **k: calls.append(k) or real_anova(*a, **k))
+    real_model = resolve_module.anova_model
+    monkeypatch.setattr(resolve_module, "anova_model", lambda *a, **k: calls.append(k) or real_model(*a, **k))
     path = tmp_path / "many.toml"
     path.write_text(_study(8), encoding="utf-8")
     assert main(["validate", str(path)]) == 0

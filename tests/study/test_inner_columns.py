@@ -9,11 +9,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from robotol.analysis import ZERO_ERROR_WARNING
 from robotol.kinematics.jacobian import parameter_jacobian
 from robotol.report.study_report import findings
 from robotol.study import StudyConfig, load_study, run_study, study_from_config
 from robotol.study.starter import starter_study
-from robotol.study.zero_error import ZERO_ERROR_WARNING
 
 ROOT = Path(__file__).resolve().parents[2]
 PUMA = ROOT / "examples" / "puma560_workspace.toml"

@@ -1,10 +1,13 @@
 """robotol.analysis: what matters. Response tables, % improvement, the best factors to tighten, ANOVA with
-interactions, pooling and percent contribution, Lenth's method, prediction, and measured data (CSV)."""
+interactions (the model from the design, then the numbers), pooling and percent contribution, Lenth's method,
+the zero-error guard, prediction, and measured data (CSV)."""
 
 from robotol.analysis.anova import AUTO_POOLING_RULE as AUTO_POOLING_RULE
+from robotol.analysis.anova import AnovaModel as AnovaModel
 from robotol.analysis.anova import AnovaResult as AnovaResult
 from robotol.analysis.anova import AnovaRow as AnovaRow
 from robotol.analysis.anova import anova as anova
+from robotol.analysis.anova import anova_model as anova_model
 from robotol.analysis.improvement import Improvement as Improvement
 from robotol.analysis.improvement import loosest_case as loosest_case
 from robotol.analysis.improvement import percent_improvement as percent_improvement
@@ -19,10 +22,14 @@ from robotol.analysis.prediction import predict as predict
 from robotol.analysis.response import FactorResponse as FactorResponse
 from robotol.analysis.response import ResponseTable as ResponseTable
 from robotol.analysis.response import response_table as response_table
+from robotol.analysis.terms import Term as Term
+from robotol.analysis.terms import model_term as model_term
 from robotol.analysis.terms import parse_term as parse_term
 from robotol.analysis.terms import term_name as term_name
 from robotol.analysis.tightening import TighteningChoice as TighteningChoice
 from robotol.analysis.tightening import best_tightening as best_tightening
+from robotol.analysis.zero_error import ZERO_ERROR_WARNING as ZERO_ERROR_WARNING
+from robotol.analysis.zero_error import guard_zero_error as guard_zero_error
 
 # isort: split
 from robotol.analysis.sensitivity import SOBOL_DISTRIBUTIONS as SOBOL_DISTRIBUTIONS

@@ -10,6 +10,10 @@ that cannot move the response), not noise: when more than half of the effects ar
 the PSE is zero and every other effect would be "significant". They are therefore left out of the PSE (``m`` is
 then the number of the other effects), and the result says so in ``note``; with fewer than two other effects there
 is nothing to estimate the noise from, and no effect is judged significant.
+
+``lenth_of_terms`` is the one place that decides whether the method applies to the terms of an ANOVA (two or more
+single-DF terms, every factor of which has two levels) and computes their effects; the saturated ANOVA and the
+zero-error guard both call it.
 """
 
 from __future__ import annotations
@@ -21,6 +25,7 @@ import numpy as np
 from scipy import special
 
 from robotol.analysis.roundoff import at_round_off
+from robotol.analysis.terms import Term
 from robotol.errors import DesignError
 
 
@@ -109,3 +114,30 @@ def lenth_analysis(effects: np.ndarray, sources: Sequence[str], alpha: float = 0
         zero_effects=zeros,
         note=note,
     )
+
+
+def lenth_applies(level_counts: Sequence[int], terms: Sequence[Term]) -> bool:
+    """Whether Lenth's method applies to ``terms``: two or more of them, every factor of each with two levels."""
+    return len(terms) >= 2 and all(level_counts[index] == 2 for term in terms for index in term.factors)
+
+
+def lenth_of_terms(
+    level_table: np.ndarray, level_counts: Sequence[int], terms: Sequence[Term], run_means: np.ndarray, alpha: float
+) -> LenthResult | None:
+    """Lenth's analysis of the single-DF ``terms`` of a two-level design, or None when it does not apply.
+
+    Parameters
+    ----------
+    level_table : int array (runs, factors), 0-based levels
+    level_counts : levels of each factor, (factors,)
+    terms : the terms to judge (the unpooled terms of the ANOVA)
+    run_means : mean value of each run, (runs,)
+    alpha : significance level
+    """
+    if not lenth_applies(level_counts, terms):
+        return None
+    # Effect of a two-level term: mean where the product of its +-1 codes (level 1 = +1) is +1, minus where -1.
+    codes = 2.0 * np.asarray(level_table) - 1.0
+    contrasts = np.stack([np.prod(codes[:, list(term.factors)], axis=1) for term in terms], axis=1)
+    effects = 2.0 * (np.asarray(run_means, dtype=float) @ contrasts) / codes.shape[0]
+    return lenth_analysis(effects, [term.name for term in terms], alpha)

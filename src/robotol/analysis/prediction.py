@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from robotol.analysis._design import checked_factor_names, level_counts, level_table_array, run_values
-from robotol.analysis.terms import parse_term, term_name
+from robotol.analysis.terms import Term, parse_term, term_name
 from robotol.errors import DesignError
 
 
@@ -45,7 +45,7 @@ def predict(
     level_table: np.ndarray,
     values: np.ndarray,
     factor_names: Sequence[str],
-    terms: Sequence[str | Sequence[str]],
+    terms: Sequence[Term | str | Sequence[str]],
     settings: np.ndarray,
 ) -> Prediction:
     """Predict ``values`` (runs,) at ``settings`` (factors,) or (m, factors) from the effects of ``terms``.
@@ -55,7 +55,8 @@ def predict(
     level_table : int array (runs, factors), 0-based levels
     values : array (runs,), for example the S/N per run
     factor_names : one name per factor
-    terms : the (significant) terms of the model, e.g. ``AnovaResult.significant()``
+    terms : the (significant) terms of the model, e.g. ``AnovaResult.significant_terms()`` (or terms as a user
+        writes them: ``"AxB"``, ``["A", "B"]``)
     settings : int array (factors,) or (m, factors), the 0-based levels to predict at
     """
     table = level_table_array(level_table)

@@ -300,4 +300,5 @@ def anova_importance(anova_result, factor_names: Sequence[str]) -> np.ndarray:
     The SS (not the percent contribution, which subtracts the error and can go below zero) measures how much of
     the S/N's variation each factor's tolerance explains; pooling does not change it.
     """
-    return np.array([anova_result.row(name).ss for name in factor_names], dtype=float)
+    # A factor's main effect is looked up as the one-factor term, never by matching a row's display name.
+    return np.array([anova_result.row([name]).ss for name in factor_names], dtype=float)

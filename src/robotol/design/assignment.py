@@ -100,11 +100,14 @@ class InteractionPlacement:
 class Alias:
     """An estimated effect and the unrequested two-factor interactions confounded (fully or partly) with it.
 
-    Effects are labelled 1-based: ``"F2"`` for a main effect, ``"F1xF2"`` for an interaction.
+    Effects are labelled 1-based: ``"F2"`` for a main effect, ``"F1xF2"`` for an interaction; the labels are for
+    display, ``factors`` says what the effect is (one index: a main effect).
     """
 
     effect: str
     aliased_with: tuple[str, ...]
+    factors: tuple[int, ...] = ()
+    """The 0-based indices of the effect's factors."""
 
 
 @dataclass(frozen=True)
@@ -878,7 +881,7 @@ class _Search:
                 _label(pair) for pair, other in unrequested.items() if pair != effect and spaces_overlap(space, other)
             )
             if hits:
-                aliases.append(Alias(_label(effect), hits))
+                aliases.append(Alias(_label(effect), hits, tuple(effect)))
         return Assignment(
             array=array,
             levels=self.levels,

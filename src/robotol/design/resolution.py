@@ -467,7 +467,9 @@ def _describe(
             if pair != effect and not set(effect) >= set(pair) and _clash(effect, pair) and overlaps(effect, pair)
         )
         if hits:
-            aliases.append(Alias("x".join(labels[index] for index in effect), hits))
+            aliases.append(
+                Alias("x".join(labels[index] for index in effect), hits, tuple(int(index) for index in effect))
+            )
     if regular is not None:
         resolution, exact = regular.resolution(columns, main_count, pair_count)
     else:

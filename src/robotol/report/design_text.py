@@ -7,7 +7,6 @@ from __future__ import annotations
 
 from robotol.analysis import AnovaResult
 from robotol.study.result import StudyResult
-from robotol.study.zero_error import ZERO_ERROR_WARNING
 
 _PLACEMENT = {
     "exact": "placed by the exact search for the fewest aliasings (robotol.design.resolution)",
@@ -25,7 +24,7 @@ def _roman(resolution: int | None) -> str:
 
 def lenth_reason(anova: AnovaResult) -> str:
     """Why an ANOVA is judged by Lenth's method: a saturated design, or an error that is exactly zero."""
-    return "Zero error (no F test)" if ZERO_ERROR_WARNING in anova.warnings else "Saturated design"
+    return "Zero error (no F test)" if anova.zero_error else "Saturated design"
 
 
 def alias_lines(result: StudyResult) -> list[str]:
@@ -58,25 +57,27 @@ def design_findings(result: StudyResult) -> list[str]:
             "information and their scatter, the ANOVA's pure error, is zero in a simulation, which inflates F; "
             "remove design.inner.columns to let robotol place the factors."
         )
-    main_aliased = [alias for alias in design.inner_aliases if "x" not in alias.effect]
+    main_aliased = [alias for alias in design.inner_aliases if len(alias.factors) == 1]
     if design.inner_placement == "given" and main_aliased:
         lines.append(
             "The given design.inner.columns alias main effects with two-factor interactions ("
             + "; ".join(f"{alias.effect} with {', '.join(alias.aliased_with)}" for alias in main_aliased)
             + "): remove the columns key to get a placement without that (resolution IV) where the array allows."
         )
-    aliases = {alias.effect: alias.aliased_with for alias in design.inner_aliases}
+    aliases = {alias.factors: alias.aliased_with for alias in design.inner_aliases}
     for response in result.responses:
         analysis = result.analysis(response)
-        if ZERO_ERROR_WARNING in analysis.anova.warnings:
+        if analysis.anova.zero_error:
+            judged = analysis.anova.significance_method == "lenth"
             lines.append(
                 f"{response.capitalize()} ANOVA: the error is zero to rounding, so no F test is possible; "
-                + ("significance is judged by Lenth's method." if analysis.anova.lenth is not None else "none given.")
+                + ("significance is judged by Lenth's method." if judged else "none given.")
             )
         # Main effects only: a requested interaction's aliases (2fi with 2fi) are in the design section already.
-        for term in analysis.anova.significant():
-            if "x" not in term and aliases.get(term):
-                partners = ", ".join(aliases[term])
-                which = "that interaction's" if len(aliases[term]) == 1 else "those interactions'"
-                lines.append(f"{term} is aliased with {partners}: its {response} effect may be {which}.")
+        for term in analysis.anova.significant_terms():
+            partners_of = aliases.get(term.factors) if term.is_main_effect else None
+            if partners_of:
+                partners = ", ".join(partners_of)
+                which = "that interaction's" if len(partners_of) == 1 else "those interactions'"
+                lines.append(f"{term.name} is aliased with {partners}: its {response} effect may be {which}.")
     return lines

@@ -128,14 +128,14 @@ def main_effects_figure(analysis: StudyAnalysis, result: StudyResult) -> Figure:
 
 def anova_contributions_figure(analysis: StudyAnalysis) -> Figure:
     """Percent contribution of each unpooled term and of the error."""
-    rows = [row for row in analysis.anova.rows if row.source != "total" and not row.pooled]
+    rows = [row for row in analysis.anova.rows if row.kind != "total" and not row.pooled]
     names = [row.source for row in rows]
     values = np.array([row.contribution_percent for row in rows], dtype=float)
     values = np.where(np.isfinite(values), values, 0.0)
     figure = new_figure(figsize=(6.0, 0.35 * len(rows) + 1.4))
     axes = figure.add_subplot()
     positions = np.arange(len(rows))[::-1]
-    colours = ["#bbbbbb" if name == "error" else _COLOURS.get(analysis.estimator, "#333333") for name in names]
+    colours = ["#bbbbbb" if row.kind == "error" else _COLOURS.get(analysis.estimator, "#333333") for row in rows]
     axes.barh(positions, values, color=colours)
     axes.set_yticks(positions)
     axes.set_yticklabels(names)

@@ -82,7 +82,7 @@ def _response_findings(result: StudyResult, analysis: StudyAnalysis) -> list[str
     )
     top = ", ".join(f"{row.source} {_contribution_text(row.contribution_percent)}" for row in ranked[:4])
     significant = analysis.anova.significant()
-    judged = "by Lenth's method" if analysis.anova.lenth is not None else "at p < 0.05"
+    judged = "by Lenth's method" if analysis.anova.significance_method == "lenth" else "at p < 0.05"
     lines.append(
         f"{analysis.response.capitalize()} ({analysis.estimator} S/N, {analysis.aggregate} over poses): largest "
         f"contributions {top or 'none'}; significant {judged}: {', '.join(significant) or 'none'}."
@@ -114,13 +114,15 @@ def _response_findings(result: StudyResult, analysis: StudyAnalysis) -> list[str
     # A factor with no first-order effect is not "cheap to widen": its tolerance does not matter (said once, in
     # the identifiability finding).
     no_effect = set() if result.identifiability is None else set(result.identifiability.no_effect)
-    no_effect_names = {factor.name for factor in result.factors if factor.parameter in no_effect}
-    # Main effects only, told apart by the factor names (a factor named "wrist.x" is not an interaction).
-    main_effects = set(result.factor_names)
+    # Main effects only, told apart by the term (a factor named "dx2" or "wrist.x" is not an interaction).
+    significant_terms = set(analysis.anova.significant_terms())
     insignificant = [
         row.source
         for row in analysis.anova.term_rows
-        if row.source in main_effects and row.source not in significant and row.source not in no_effect_names
+        if row.term is not None
+        and row.term.is_main_effect
+        and row.term not in significant_terms
+        and result.factors[row.term.factors[0]].parameter not in no_effect
     ]
     if insignificant and significant:
         lines.append(
@@ -391,8 +393,8 @@ def _analysis_blocks(result: StudyResult, analysis: StudyAnalysis, figures: dict
     key = f"anova_{analysis.response}_{analysis.estimator}"
     if key in figures:
         blocks.append(FigureBlock(figures[key]))
-    if analysis.anova.lenth is not None:
-        lenth = analysis.anova.lenth
+    lenth = analysis.anova.lenth
+    if analysis.anova.significance_method == "lenth" and lenth is not None:
         if math.isfinite(lenth.pseudo_standard_error):
             judged = (
                 f"Lenth's pseudo standard error {format_number(lenth.pseudo_standard_error)} dB, "

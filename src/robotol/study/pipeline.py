@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from robotol._version import __version__
-from robotol.analysis import anova, percent_improvement, predict, response_table
+from robotol.analysis import anova, guard_zero_error, percent_improvement, predict, response_table
 from robotol.design.factors import ToleranceCases
 from robotol.design.inner import InnerDesign
 from robotol.errors import RobotolError
@@ -42,7 +42,6 @@ from robotol.study.schema import StudyConfig
 from robotol.study.spec_result import SpecResult, spec_response
 from robotol.study.tightening import direct_tightening
 from robotol.study.workspace import workspace_summary
-from robotol.study.zero_error import guard_zero_error
 
 ProgressCallback = Callable[[int, int], None]
 """Called as ``progress(done, total)`` in kinematics evaluations (forward kinematics or Jacobians)."""
@@ -285,11 +284,11 @@ def _analyse(
     interactions = [list(pair) for pair in plan.interactions]
     table = response_table(levels, sn, names)
     variance = anova(levels, sn, names, interactions, pool=list(analysis.pool), auto_pool=analysis.auto_pool)
-    variance = guard_zero_error(variance, levels, sn, names)
+    variance = guard_zero_error(variance, sn)
     improvement = percent_improvement(sn, plan.reference_case)
-    terms = list(variance.significant())
+    terms = list(variance.significant_terms())
     if not terms:
-        terms = [row.source for row in variance.term_rows if not row.pooled]
+        terms = [row.term for row in variance.term_rows if not row.pooled]
     best = np.array([line.best_level for line in table.factors], dtype=int)
     prediction = predict(levels, sn, names, terms, best)
     montecarlo = config.estimators.montecarlo

@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from robotol.analysis import anova, loosest_case
+from robotol.analysis import anova_model, loosest_case
 from robotol.analysis.identifiability import Identifiability, identifiability
 from robotol.design.assignment import DEFAULT_SEARCH_LIMIT, SearchLimitError, choose_array
 from robotol.design.catalogue import get_array
@@ -227,7 +227,7 @@ def _analysis_plan(study: StudyFile, inner: InnerDesign, response: str, default_
     settings = analysis.for_response(response)
     reference = _reference_case(study, inner, analysis.source_of(response, "reference_case"), settings.reference_case)
     interactions = _anova_interactions(study.config, settings)
-    _dry_run_analysis(study, inner, interactions, response)
+    _check_analysis_model(study, inner, interactions, response)
     return AnalysisPlan(
         response=response,
         settings=settings,
@@ -610,31 +610,30 @@ def _reference_case(study: StudyFile, inner: InnerDesign, path: tuple[str, ...],
     return value - 1
 
 
-def _dry_run_analysis(
+def _check_analysis_model(
     study: StudyFile, inner: InnerDesign, interactions: tuple[tuple[str, str], ...], response: str
 ) -> None:
-    """Run the ANOVA structure of ``response`` on placeholder data, so aliased or unknown pooled terms fail at load."""
+    """Build the ANOVA model of ``response`` from the design alone, so aliased or unknown pooled terms fail at load."""
     analysis = study.config.analysis
     settings = analysis.for_response(response)
     names = factor_names(study.config)
-    placeholder = np.arange(inner.cases, dtype=float) ** 1.5
     design_pairs = [list(pair) for pair in study.config.design.inner.interactions]
     full_factorial = study.config.design.inner.array == FULL_FACTORIAL
     # A full factorial fits every main effect and two-factor interaction: only the pooling can fail there, and
-    # each placeholder ANOVA of a large one costs seconds.
+    # each model of a large one costs time.
     if not full_factorial:
-        _check_fits(study, inner, names, placeholder, design_pairs, settings, response)
+        _check_fits(study, inner, names, design_pairs, settings, response)
     if not settings.pool:
         return
     pool_path = analysis.source_of(response, "pool")
     model = [list(pair) for pair in interactions]
     try:
-        anova(inner.levels, placeholder, names, model, pool=list(settings.pool))
+        anova_model(inner.levels, names, model, pool=list(settings.pool))
     except RobotolError as combined:
         # Name the one term that cannot be pooled, if one alone cannot; else the combination.
         for index, term in enumerate(settings.pool):
             try:
-                anova(inner.levels, placeholder, names, model, pool=[term])
+                anova_model(inner.levels, names, model, pool=[term])
             except RobotolError as error:
                 raise study.error((*pool_path, index), str(error)) from None
         # Each term can be pooled on its own and yet not all together (pooling every term leaves nothing to test).
@@ -645,7 +644,6 @@ def _check_fits(
     study: StudyFile,
     inner: InnerDesign,
     names: Sequence[str],
-    placeholder: np.ndarray,
     design_pairs: list[list[str]],
     settings: AnalysisSection,
     response: str,
@@ -653,7 +651,7 @@ def _check_fits(
     """The design's and the analysis' interactions can be fitted on ``inner``; else a located error."""
     analysis = study.config.analysis
     try:
-        anova(inner.levels, placeholder, names, design_pairs, pool=[], auto_pool=False)
+        anova_model(inner.levels, names, design_pairs)
     except RobotolError as error:
         key = ("design", "inner", "columns") if design_pairs else ("design", "inner")
         hint = ' (give design.inner.columns that keep the interactions free, or array = "auto")'
@@ -668,7 +666,7 @@ def _check_fits(
             continue
         fitted.append(list(pair))
         try:
-            anova(inner.levels, placeholder, names, fitted, pool=[], auto_pool=False)
+            anova_model(inner.levels, names, fitted)
         except RobotolError as error:
             raise study.error(
                 (*interactions_path, index),

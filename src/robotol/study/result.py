@@ -398,6 +398,9 @@ def _to_json(value: Any) -> Any:
         return value.to_mapping()
     if isinstance(value, SpecResult):
         return _to_json(value.to_json_data())
+    if isinstance(value, AnovaResult | ResponseTable):
+        # Column-oriented tables keep their row-per-entry layout in results.json.
+        return _to_json(value.to_dict())
     if dataclasses.is_dataclass(value) and not isinstance(value, type):
         return {field.name: _to_json(getattr(value, field.name)) for field in dataclasses.fields(value)}
     if isinstance(value, np.ndarray):
@@ -462,6 +465,8 @@ def _from_json(hint: Any, value: Any) -> Any:
         return StudyConfig.from_mapping(value)
     if hint is SpecResult:
         return SpecResult.from_json_data(value)
+    if hint in (AnovaResult, ResponseTable):
+        return hint.from_dict(value)
     if isinstance(hint, type) and dataclasses.is_dataclass(hint):
         hints = typing.get_type_hints(hint)
         fields = {field.name for field in dataclasses.fields(hint) if field.init}

@@ -275,7 +275,7 @@ def anova_table(analysis: StudyAnalysis) -> ResultTable:
         for row in analysis.anova.rows
     )
     notes = [analysis.anova.pooling_rule, *analysis.anova.warnings]
-    error = next(row for row in analysis.anova.rows if row.source == "error")
+    error = analysis.anova.error
     if error.df > 0:
         notes.append(
             "Contribution = pure SS (SS - DF x MS_error) / total SS, so a term whose MS is below the error MS "
