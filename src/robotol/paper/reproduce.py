@@ -116,14 +116,19 @@ def _case_table(result: StudyResult, printed: PrintedCaseTable, as_published: np
     )
 
 
+def _printed_factors(source: str) -> tuple[str, ...]:
+    """The factor names of a printed source of variance: the paper writes an interaction "theta2 x theta4"."""
+    return tuple(source.split(" x "))
+
+
 def _anova_table(printed: PrintedAnovaTable, cases: CaseTableComparison) -> AnovaTableComparison:
     factors = cases.printed.factors
-    sources = [source for source in printed.sources if source != "Error"]
-    interactions = [source.replace(" x ", "x") for source in sources if " x " in source]
-    pool = [name for name in factors if name not in sources]
+    terms = [_printed_factors(source) for source in printed.sources if source != "Error"]
+    interactions = [term for term in terms if len(term) > 1]
+    pool = [name for name in factors if (name,) not in terms]
     levels = (cases.printed.tolerances > cases.printed.tolerances.min(axis=0)).astype(int)
     result = anova(levels, cases.taguchi_sn, factors, interactions, pool=pool)
-    rows = [result.row(source.replace(" x ", "x")) for source in sources] + [result.error]
+    rows = [result.row(term) for term in terms] + [result.error]
     return AnovaTableComparison(
         printed=printed,
         sources=printed.sources,
