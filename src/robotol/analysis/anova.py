@@ -753,8 +753,9 @@ def anova(
     """
     check_alpha(alpha)
     table = level_table_array(level_table)
+    names = checked_factor_names(factor_names, table.shape[1])
     data = run_values(values, table.shape[0])
-    model = anova_model(table, factor_names, interactions, pool, replicates=data.shape[1])
+    model = anova_model(table, names, interactions, pool, replicates=data.shape[1])
     return _fit(model, data, auto_pool, alpha)
 
 

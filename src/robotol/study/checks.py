@@ -144,8 +144,8 @@ def _check_factors(config: StudyConfig) -> None:
                 f"got {format_value(name)}; already the name of factor {clash + 1}",
             )
         names[name] = index
-    # A display name must not read as an interaction of other factors: "theta1xtheta2" would make the ANOVA term
-    # names ambiguous at the end of a run.
+    # A display name must not read as an interaction of other factors: a pooled term written "theta1xtheta2" could
+    # then mean two things, and so could the report's term names (the ANOVA itself works on typed terms).
     all_names = factor_names(config)
     for index, name in enumerate(all_names):
         others = [other for position, other in enumerate(all_names) if position != index]
