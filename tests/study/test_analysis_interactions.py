@@ -1,6 +1,7 @@
 """The two interactions keys: ``[design.inner] interactions`` shapes the design, ``[analysis] interactions`` only the
 ANOVA; an analysis interaction that the design aliases is refused at validation, naming its own key."""
 
+import importlib
 from pathlib import Path
 
 import pytest
@@ -71,3 +72,20 @@ def test_design_interaction_keeps_its_columns_free_and_is_fitted():
     columns = resolved.inner.one_based_columns
     # The interaction column of a1 and a2 (1-based, in L8: the XOR of the column indices) holds no factor.
     assert ((columns[0]) ^ (columns[1])) not in columns
+
+
+def test_validation_builds_the_anova_model_and_fits_no_data(monkeypatch):
+    # Loading checks the analysis on the ANOVA model of the design alone: fitting any values would fail here.
+    # The module, not the function robotol.analysis re-exports under the same name.
+    anova_module = importlib.import_module("robotol.analysis.anova")
+
+    def _no_fit(*arguments, **keywords):
+        raise AssertionError("validation fitted an ANOVA to values")
+
+    monkeypatch.setattr(anova_module, "_fit", _no_fit)
+    resolved = _load("columns = [1, 2, 4, 7]", 'interactions = [["a1", "a2"]]\npool = ["a1xa2", "theta2"]')
+    assert resolved.analysis_plan("position").interactions == (("a1", "a2"),)
+    with pytest.raises(StudyFileError, match=r"analysis\.pool\[1\]: cannot pool 'a1xtheta1': not a model term"):
+        _load("columns = [1, 2, 4, 7]", 'pool = ["a1xtheta1"]')
+    with pytest.raises(StudyFileError, match="terms theta1 and a1xa2 are aliased"):
+        _load("columns = [1, 2, 3, 4]", 'interactions = [["a1", "a2"]]')
