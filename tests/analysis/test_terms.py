@@ -2,7 +2,7 @@
 
 import pytest
 
-from robotol.analysis import parse_term, term_name
+from robotol.analysis import model_term, parse_term, term_name
 from robotol.errors import DesignError, UnknownNameError
 
 
@@ -23,3 +23,10 @@ def test_errors():
         parse_term("A*A", ["A"])
     with pytest.raises(DesignError, match="ambiguous"):
         parse_term("axaxa", ["a", "axa"])
+
+
+def test_model_terms_are_checked():
+    assert model_term((1, 0), ["a", "b"]).factors == (0, 1)
+    for bad in [(), (0, 0), (2,), (-1,)]:
+        with pytest.raises(DesignError, match="expected distinct indices 0 .. 1"):
+            model_term(bad, ["a", "b"])

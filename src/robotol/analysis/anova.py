@@ -219,7 +219,7 @@ class AnovaModel(Displayed):
     @property
     def error_df(self) -> int:
         """DF of the error: the residual plus the named pooled terms (automatic pooling can add more)."""
-        return self.residual_df + sum(self.df_of(term) for term in self.pooled)
+        return self.residual_df + sum(df for term, df in zip(self.terms, self.df, strict=True) if term in self.pooled)
 
     @property
     def saturated(self) -> bool:
@@ -292,12 +292,12 @@ class AnovaModel(Displayed):
     @classmethod
     def from_dict(cls, data: Mapping[str, Any]) -> AnovaModel:
         """Rebuild the model from :meth:`to_dict` data (it is built again from the design, so it is checked)."""
-        names = list(data["factor_names"])
+        names = [str(name) for name in data["factor_names"]]
         return anova_model(
             np.array(data["level_table"], dtype=np.int64),
             names,
-            [[names[index] for index in term] for term in data["interactions"]],
-            pool=[[names[index] for index in term] for term in data["pooled"]],
+            [model_term(term, names) for term in data["interactions"]],
+            pool=[model_term(term, names) for term in data["pooled"]],
             replicates=int(data["replicates"]),
         )
 

@@ -59,6 +59,8 @@ def term_name(term: Term | TermIndices, factor_names: Sequence[str]) -> str:
 def model_term(indices: Sequence[int], factor_names: Sequence[str]) -> Term:
     """The :class:`Term` of the factors ``indices`` (0-based, any order), named from ``factor_names``."""
     ordered = tuple(sorted(int(index) for index in indices))
+    if not ordered or ordered[0] < 0 or ordered[-1] >= len(factor_names) or len(set(ordered)) != len(ordered):
+        raise DesignError(f"term of factors {list(ordered)}: expected distinct indices 0 .. {len(factor_names) - 1}")
     return Term(ordered, term_name(ordered, factor_names))
 
 
