@@ -28,5 +28,5 @@ def test_errors():
 def test_model_terms_are_checked():
     assert model_term((1, 0), ["a", "b"]).factors == (0, 1)
     for bad in [(), (0, 0), (2,), (-1,)]:
-        with pytest.raises(DesignError, match="expected distinct indices 0 .. 1"):
+        with pytest.raises(DesignError, match=r"expected distinct indices 0 \.\. 1"):
             model_term(bad, ["a", "b"])
