@@ -19,7 +19,7 @@ from robotol.analysis import (
 from robotol.analysis.lenth import lenth_applies
 from robotol.design import get_array
 from robotol.display import MAX_REPR_LINES
-from robotol.errors import DesignError, UnknownNameError
+from robotol.errors import DataFileError, DesignError, UnknownNameError
 
 # L8(2^7) with A, B, C, D on columns 1, 2, 4, 7 and AxB fitted (its column 3 kept free of factors). Column products
 # in L8: 1x2 = 3, 1x4 = 5, 1x7 = 6, 2x4 = 6, 2x7 = 5, 4x7 = 3. So AxB (3) is confounded with CxD (3); the main
@@ -175,6 +175,9 @@ def test_dict_round_trip_keeps_terms_and_method():
     np.testing.assert_array_equal(back.lenth.effects, result.lenth.effects)
     assert isinstance(AnovaModel.from_dict(result.model.to_dict()), AnovaModel)
     assert [row["source"] for row in result.to_dict()["rows"]] == ["A", "B", "C", "error", "total"]
+    old = {key: value for key, value in result.to_dict().items() if key != "model"}
+    with pytest.raises(DataFileError, match="ANOVA data without its model"):
+        AnovaResult.from_dict(old)
 
 
 def test_model_term_names_and_orders():

@@ -51,7 +51,7 @@ from robotol.analysis._design import checked_factor_names, level_counts, level_t
 from robotol.analysis.lenth import LenthResult, lenth_of_terms
 from robotol.analysis.terms import Term, TermIndices, model_term, parse_term
 from robotol.display import Displayed, frame_from_columns, readonly
-from robotol.errors import DesignError, UnknownNameError
+from robotol.errors import DataFileError, DesignError, UnknownNameError
 from robotol.options import SignificanceMethod
 
 AUTO_POOLING_RULE = (
@@ -659,6 +659,10 @@ class AnovaResult(Displayed):
     @classmethod
     def from_dict(cls, data: Mapping[str, Any]) -> AnovaResult:
         """Read :meth:`to_dict` data back (also its strict-JSON form: ``null`` for NaN, ``"inf"`` for infinity)."""
+        if "model" not in data:
+            raise DataFileError(
+                "ANOVA data without its model (written by a robotol before typed terms): run the study again"
+            )
         model = AnovaModel.from_dict(data["model"])
         rows = data["rows"]
         if len(rows) != len(model.terms) + 2:
