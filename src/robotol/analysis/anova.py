@@ -464,7 +464,7 @@ def _fit(model: AnovaModel, data: np.ndarray, auto_pool: bool, alpha: float) -> 
     return AnovaResult(
         model=model,
         source=(*(term.name for term in terms), "error", "total"),
-        kind=(*(("term",) * len(terms)), "error", "total"),
+        kind=_row_kinds(len(terms)),
         term=(*terms, None, None),
         df=readonly([*degrees, error_df, total_df], dtype=np.int64),
         ss=readonly([*sums, error_ss, total_ss]),
@@ -581,20 +581,18 @@ class AnovaResult(Displayed):
     def significant_terms(self, alpha: float = 0.05) -> tuple[Term, ...]:
         """Unpooled terms with ``p < alpha``, or, when judged by Lenth's method, the ones it finds significant."""
         check_alpha(alpha)
-        unpooled = [
-            term
-            for term, kind, pooled in zip(self.term, self.kind, self.pooled, strict=True)
-            if kind == "term" and not pooled
-        ]
+        # The model terms are the first rows, in model order; the Lenth effects are the unpooled ones, in that order.
+        terms = self.model.terms
+        unpooled = [term for term, pooled in zip(terms, self.pooled[: len(terms)], strict=True) if not pooled]
         if self.significance_method == "lenth" and self.lenth is not None:
-            # The Lenth effects are the unpooled terms, in model order.
             return tuple(term for term, flag in zip(unpooled, self.lenth.significant, strict=True) if flag)
         if self.significance_method == "none":
             return ()
+        p_values = self.p[: len(terms)]
         return tuple(
             term
-            for term, kind, pooled, p_value in zip(self.term, self.kind, self.pooled, self.p, strict=True)
-            if kind == "term" and not pooled and p_value < alpha
+            for term, pooled, p_value in zip(terms, self.pooled[: len(terms)], p_values, strict=True)
+            if not pooled and p_value < alpha
         )
 
     def significant(self, alpha: float = 0.05) -> tuple[str, ...]:
@@ -689,7 +687,7 @@ class AnovaResult(Displayed):
         return cls(
             model=model,
             source=tuple(str(row["source"]) for row in rows),
-            kind=(*(("term",) * len(model.terms)), "error", "total"),
+            kind=_row_kinds(len(model.terms)),
             term=(*model.terms, None, None),
             df=readonly([int(row["df"]) for row in rows], dtype=np.int64),
             ss=column("ss"),
@@ -704,6 +702,11 @@ class AnovaResult(Displayed):
             significance_method=data["significance_method"],
             zero_error=bool(data["zero_error"]),
         )
+
+
+def _row_kinds(terms: int) -> tuple[RowKind, ...]:
+    term: RowKind = "term"
+    return (*((term,) * terms), "error", "total")
 
 
 def _scalar(value: float) -> float:

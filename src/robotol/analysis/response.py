@@ -173,7 +173,7 @@ def _number(value: Any) -> float:
     return math.nan if value is None else float(value)
 
 
-def _padded(rows: Sequence[Sequence[float]], width: int) -> np.ndarray:
+def _padded(rows: Sequence[Sequence[float] | np.ndarray], width: int) -> np.ndarray:
     array = np.full((len(rows), width), np.nan)
     for index, row in enumerate(rows):
         array[index, : len(row)] = row
@@ -182,8 +182,8 @@ def _padded(rows: Sequence[Sequence[float]], width: int) -> np.ndarray:
 
 def _table(
     names: Sequence[str],
-    sn_means: Sequence[Sequence[float]],
-    response_means: Sequence[Sequence[float]] | None,
+    sn_means: Sequence[Sequence[float] | np.ndarray],
+    response_means: Sequence[Sequence[float] | np.ndarray] | None,
     ranks: Sequence[int],
     best_levels: Sequence[int],
     grand_mean_sn: float,
