@@ -368,8 +368,9 @@ def _anova_shown(analysis: StudyAnalysis) -> ResultTable:
     table = anova_table(analysis)
     total = analysis.anova.total.ss
     rows, zeroed = [], False
-    for source, df, ss, ms, f_value, p_value, contribution, pooled in table.rows:
-        if source != "total" and bool(at_round_off(ss, total)) and ss != 0.0:
+    for row, kind in zip(table.rows, analysis.anova.kind, strict=True):
+        source, df, ss, ms, f_value, p_value, contribution, pooled = row
+        if kind != "total" and bool(at_round_off(ss, total)) and ss != 0.0:
             ss, ms, zeroed = 0.0, 0.0, True
             f_value = 0.0 if math.isfinite(f_value) else f_value
         if math.isfinite(contribution) and bool(at_round_off(contribution, 100.0)):
