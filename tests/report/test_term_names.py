@@ -5,6 +5,7 @@ import sys
 from pathlib import Path
 
 from robotol.report import findings
+from robotol.report.study_report import _anova_shown
 from robotol.study import run_study, study_from_text
 from robotol.study.tables import anova_table
 
@@ -48,12 +49,12 @@ def test_a_factor_named_dx2_keeps_its_alias_findings():
 def test_names_with_x_error_and_total_keep_every_finding():
     text = (ROOT / "examples" / "planar3_inline.toml").read_text(encoding="utf-8")
     text = text.replace('[estimators.montecarlo]\nsamples = 2000\ndistribution = "uniform"\nseed = 3\n', "")
-    names = {"theta1": "x", "theta2": "error", "theta3": "total", "a1": "xx", "a2": "dx2"}
+    names = {"theta1": "x", "theta2": "error", "theta3": "xx", "a1": "total", "a2": "dx2"}
     odd_text = _named(text, names).replace('interactions = [["theta1", "theta2"]]', 'interactions = [["x", "error"]]')
     plain = _findings(text)
     odd = _findings(odd_text)
     assert odd == _renamed(plain, names)
-    assert "Candidates to widen (not significant): xx, dx2; confirm with a run at the wider tolerance." in odd
+    assert "Candidates to widen (not significant): total, dx2; confirm with a run at the wider tolerance." in odd
     result = run_study(study_from_text(odd_text, origin="names.toml", base_directory="."))
     analysis = result.analysis("position")
     kinds = [row.kind for row in analysis.anova.rows]
@@ -61,3 +62,7 @@ def test_names_with_x_error_and_total_keep_every_finding():
     table = anova_table(analysis)
     assert [row[0] for row in table.rows][-2:] == ["error", "total"]
     assert analysis.anova.row("error").term.factors == (1,)
+    # The link length named "total" cannot move the orientation: its round-off SS is shown as 0 like any term's.
+    shown = _anova_shown(result.analysis("orientation")).rows
+    assert [row[0] for row in shown] == ["x", "error", "xx", "total", "dx2", "xxerror", "error", "total"]
+    assert shown[3][2] == 0.0 and shown[4][2] == 0.0 and shown[-1][2] > 0.0
