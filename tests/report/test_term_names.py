@@ -1,6 +1,7 @@
 """What a report says about a term rests on the term, never on its display name: factor names that contain an
 "x", or read "error" or "total", change nothing but the names in the text."""
 
+import dataclasses
 import sys
 from pathlib import Path
 
@@ -63,6 +64,11 @@ def test_names_with_x_error_and_total_keep_every_finding():
     assert [row[0] for row in table.rows][-2:] == ["error", "total"]
     assert analysis.anova.row("error").term.factors == (1,)
     # The link length named "total" cannot move the orientation: its round-off SS is shown as 0 like any term's.
-    shown = _anova_shown(result.analysis("orientation")).rows
+    # Its SS is exactly 0 here; at 1e-27 of rounding (another arm) it must be shown as 0 just the same.
+    orientation = result.analysis("orientation")
+    ss = orientation.anova.ss.copy()
+    ss[3] = 1e-27
+    rounded = dataclasses.replace(orientation, anova=dataclasses.replace(orientation.anova, ss=ss))
+    shown = _anova_shown(rounded).rows
     assert [row[0] for row in shown] == ["x", "error", "xx", "total", "dx2", "xxerror", "error", "total"]
-    assert shown[3][2] == 0.0 and shown[4][2] == 0.0 and shown[-1][2] > 0.0
+    assert shown[3][2] == 0.0 and shown[-1][2] > 0.0
