@@ -740,12 +740,8 @@ def anova(
         0-based level of each factor in each run.
     values : array (runs,) or (runs, replicates)
         One value per run (for example the per-case S/N) or replicated raw responses.
-    factor_names : sequence of str, (factors,)
-        One unique name per column.
-    interactions : sequence of terms
-        Interactions to fit: :class:`Term` objects, ``"AxB"`` / ``"AxBxC"`` text or sequences of factor names.
-    pool : sequence of terms
-        Terms (main effects or fitted interactions) to pool into error.
+    factor_names, interactions, pool
+        The factor names, the interactions to fit and the terms to pool, as in :func:`anova_model`.
     auto_pool : bool
         Apply ``AUTO_POOLING_RULE`` after pooling the named terms.
     alpha : float
