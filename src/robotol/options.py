@@ -6,12 +6,12 @@ written once. Each vocabulary is a ``Literal`` type with the tuple of its values
 type, in the order the messages list them); :func:`checked_choice` is the one check at the boundary of the Python
 API, and its error lists the valid choices.
 
-Public names: the types ``SNKind``, ``Estimator``, ``Response``, ``Measure``, ``OrientationMetric``,
-``Distribution``, ``PoseAggregate``, ``TargetAggregate``, ``TargetKind``, ``YieldReading``, ``AllocationMethod``,
-``ImprovementMeasure``, ``OutputFormat``, ``PoseSetMethod``, ``LengthUnit``, ``JointNoiseKind``, ``MeasuredData``,
-``Convention``, ``LimitAction`` and their value tuples (``SN_KINDS``, ``ESTIMATORS``, ...); ``METRES_PER_UNIT``;
-``checked_choice``; ``DEFAULT_SEARCH_LIMIT`` (placements tried per array when choosing or placing on an orthogonal
-array).
+Public names: the types ``SNKind``, ``Estimator``, ``Response``, ``Measure``, ``OrientationMetric``, ``Distribution``,
+``PoseAggregate``, ``TargetAggregate``, ``TargetKind``, ``YieldReading``, ``AllocationMethod``, ``ImprovementMeasure``,
+``OutputFormat``, ``PoseSetMethod``, ``LengthUnit``, ``JointNoiseKind``, ``MeasuredData``, ``Convention``,
+``LimitAction``, ``SignificanceMethod`` (how an ANOVA judges significance) and their value tuples (``SN_KINDS``,
+``ESTIMATORS``, ...); ``METRES_PER_UNIT``; ``checked_choice``; ``DEFAULT_SEARCH_LIMIT`` (placements tried per array when
+choosing or placing on an orthogonal array).
 """
 
 from __future__ import annotations
@@ -117,3 +117,10 @@ def checked_choice(kind: str, value: _Choice, choices: tuple[str, ...]) -> _Choi
     if not isinstance(value, str) or value not in choices:
         raise UnknownNameError(f"unknown {kind} {value!r}; valid: {', '.join(choices)}")
     return value
+
+
+SignificanceMethod = Literal["f_test", "lenth", "none"]
+"""How an ANOVA judges which terms are significant: the F test against the error mean square, Lenth's pseudo
+standard error of the effects (no usable error: a saturated design or an error that is zero to rounding), or not at
+all (no usable error and Lenth's method does not apply)."""
+SIGNIFICANCE_METHODS: tuple[str, ...] = get_args(SignificanceMethod)

@@ -18,7 +18,7 @@ from typing import Any
 import numpy as np
 
 from robotol.analysis._design import checked_factor_names, level_counts, level_table_array, run_values
-from robotol.analysis.terms import parse_term, term_name
+from robotol.analysis.terms import Term, parse_term, term_name
 from robotol.display import Displayed, frame_from_columns, freeze_arrays
 from robotol.errors import DesignError
 
@@ -67,7 +67,7 @@ def predict(
     level_table: np.ndarray,
     values: np.ndarray,
     factor_names: Sequence[str],
-    terms: Sequence[str | Sequence[str]],
+    terms: Sequence[Term | str | Sequence[str]],
     settings: np.ndarray,
 ) -> Prediction:
     """Predict ``values`` (runs,) at ``settings`` (factors,) or (m, factors) from the effects of ``terms``.
@@ -77,7 +77,8 @@ def predict(
     level_table : int array (runs, factors), 0-based levels
     values : array (runs,), for example the S/N per run
     factor_names : one name per factor
-    terms : the (significant) terms of the model, e.g. ``AnovaResult.significant()``
+    terms : the (significant) terms of the model, e.g. ``AnovaResult.significant_terms()`` (or terms as a user
+        writes them: ``"AxB"``, ``["A", "B"]``)
     settings : int array (factors,) or (m, factors), the 0-based levels to predict at
     """
     table = level_table_array(level_table)

@@ -32,6 +32,8 @@ from typing import Any
 
 import numpy as np
 
+from robotol.analysis.anova import AnovaResult
+from robotol.analysis.response import ResponseTable
 from robotol.atomic import write_text_atomic
 from robotol.errors import RobotolError, StudyFileError
 from robotol.evaluate.montecarlo import BLOCK_SAMPLES
@@ -235,6 +237,9 @@ def _spec_from_dict(data: dict[str, Any]) -> SpecResult:
 
 register_codec(StudyConfig, StudyConfig.to_mapping, StudyConfig.from_mapping)
 register_codec(SpecResult, _spec_to_dict, _spec_from_dict)
+# The column-oriented tables keep their row-per-entry layout in results.json.
+register_codec(AnovaResult, AnovaResult.to_dict, AnovaResult.from_dict)
+register_codec(ResponseTable, ResponseTable.to_dict, ResponseTable.from_dict)
 
 
 def result_to_json_data(result: StudyResult) -> dict[str, Any]:
