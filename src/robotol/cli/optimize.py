@@ -1,7 +1,9 @@
 """``robotol optimize study.toml [--format json]``: the cheapest tolerances that meet the study's target.
 
-Runs the study's ``[optimize]`` section (:func:`robotol.study.optimize_section.optimize_study`): allocation on the
-first-order model, a Monte Carlo confirmation, the Pareto front of cost against S/N, and the Sobol cross-check.
+Runs the study (:func:`robotol.study.run_study`, the pipeline ``robotol run`` also uses) and shows its ``[optimize]``
+part, ``StudyResult.optimization``: allocation on the first-order model, a Monte Carlo confirmation, the Pareto
+front of cost against S/N, and the Sobol cross-check (ranked against the run's Taguchi ANOVA). Progress goes to
+stderr as in ``robotol run``.
 Tolerances are printed in user units (degrees for angles, the robot's length unit for lengths).
 
 Exit status 2 with a one-line message for a study without an ``[optimize]`` section, for a target that no
@@ -40,19 +42,25 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def _run(arguments: argparse.Namespace) -> int:
+    from robotol.report import progress_for
     from robotol.report.optimize_text import (
         infeasible_message,
         optimization_document,
         optimization_text,
         unconverged_message,
     )
-    from robotol.study.loader import read_study
-    from robotol.study.optimize_section import optimize_evaluations, optimize_study
-    from robotol.study.resolve import resolve_study
+    from robotol.study import load_study, planned_evaluations, read_study
+    from robotol.study.optimize_section import optimize_study
 
-    study = read_study(arguments.study)
-    with study_executor(arguments, optimize_evaluations(resolve_study(study))) as executor:
-        result = optimize_study(study, executor=executor)
+    # Resolved once: the worker-pool sizing and the run share it.
+    resolved = load_study(read_study(arguments.study))
+    progress = progress_for()
+    try:
+        with study_executor(arguments, planned_evaluations(resolved)) as executor:
+            result = optimize_study(resolved, progress=progress, executor=executor)
+    finally:
+        # Also on Ctrl-C: the bar's line is ended before the interruption is reported.
+        progress.close()
     if not result.feasible:
         raise InfeasibleTargetError(infeasible_message(result))
     if not result.allocation.converged:

@@ -248,11 +248,12 @@ def _exhaustive(
     costs: Sequence[FactorCost],
     target: Target,
     executor: concurrent.futures.Executor | None = None,
+    memory_bytes: int = DEFAULT_MEMORY_BYTES,
 ):
     shape = tuple(int(cost.grades.size) for cost in costs)
     size = math.prod(shape)
     # A chunk's per-pose mean squares grow with the poses: the memory budget caps the combinations per chunk.
-    chunk = min(_CHUNK, rows_within(DEFAULT_MEMORY_BYTES, 8 * (2 * model.poses + 4 * len(costs) + 8)))
+    chunk = min(_CHUNK, rows_within(memory_bytes, 8 * (2 * model.poses + 4 * len(costs) + 8)))
     tasks = [(model, costs, target, start, min(start + chunk, size)) for start in range(0, size, chunk)]
     fronts = []
     best = None  # (cost, sn, index); chunks merged in grid order, so ties go to the first, as in one pass
@@ -476,6 +477,7 @@ def allocate(
     pareto_points: int = 25,
     seed: int = 0,
     executor: concurrent.futures.Executor | None = None,
+    memory_bytes: int = DEFAULT_MEMORY_BYTES,
 ) -> Allocation:
     """Find the cheapest tolerances meeting ``target`` under the first-order model.
 
@@ -498,6 +500,8 @@ def allocate(
         Seed of the random starting points.
     executor : concurrent.futures.Executor, optional
         Runs the exhaustive grid's chunks as tasks (:mod:`robotol.evaluate.engine`); the same result.
+    memory_bytes : int
+        Working-memory budget of one chunk of the exhaustive grid (:mod:`robotol.evaluate.budget`).
 
     Returns
     -------
@@ -510,7 +514,7 @@ def allocate(
     chosen_method = _choose_method(method, costs, max_combinations)
     converged, solver_message = True, ""
     if chosen_method == "exhaustive":
-        tolerances, feasible, front, evaluated = _exhaustive(model, costs, target, executor)
+        tolerances, feasible, front, evaluated = _exhaustive(model, costs, target, executor, memory_bytes)
     else:
         tolerances, feasible, front, evaluated, converged, solver_message = _continuous(
             model, costs, target, starts=starts, pareto_points=pareto_points, seed=seed

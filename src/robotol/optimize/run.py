@@ -5,7 +5,11 @@
 3. Monte Carlo confirmation of the chosen tolerances with ``robotol.evaluate.montecarlo_estimate`` (the study's
    distribution, its own sample count and seed): the S/N aggregated over poses the same way as the target.
 4. Optionally, Sobol indices of the pose error at the chosen tolerances, and their rank agreement (Kendall tau)
-   with the ANOVA of the Taguchi S/N of the study's inner x outer experiment (main effects).
+   with the ANOVA of the Taguchi S/N of the study's inner x outer experiment (main effects): the caller's ANOVA
+   when it has one (``anova_importance=``, as :func:`robotol.study.run_study` passes its own), else computed here
+   from ``inner`` and ``noise``.
+
+Every kinematics evaluation stays within ``memory_bytes`` (:mod:`robotol.evaluate.budget`).
 
 Public names: ``OptimizationSettings``, ``MonteCarloConfirmation``, ``OptimizationResult``,
 ``optimize_tolerances``.
@@ -26,6 +30,7 @@ from robotol.design.factors import ToleranceCases, ToleranceFactor
 from robotol.design.inner import InnerDesign
 from robotol.design.noise import NoisePlan
 from robotol.errors import RobotolError
+from robotol.evaluate.budget import DEFAULT_MEMORY_BYTES
 from robotol.evaluate.montecarlo import montecarlo_estimate
 from robotol.evaluate.poses import NominalPoses
 from robotol.evaluate.sn import sn_from_mean_square
@@ -193,6 +198,7 @@ def confirm_by_montecarlo(
     settings: OptimizationSettings,
     progress: Callable[[int, int], None] | None = None,
     executor: concurrent.futures.Executor | None = None,
+    memory_bytes: int = DEFAULT_MEMORY_BYTES,
 ) -> MonteCarloConfirmation:
     """Monte Carlo S/N at ``tolerances`` (F,), aggregated over poses as ``target`` says."""
     estimate = montecarlo_estimate(
@@ -205,6 +211,7 @@ def confirm_by_montecarlo(
         seed=settings.confirmation_seed,
         response=settings.response,
         orientation_metric=settings.orientation_metric,
+        memory_bytes=memory_bytes,
         progress=progress,
         executor=executor,
     )
@@ -230,6 +237,7 @@ def taguchi_anova_importance(
     aggregate: str,
     settings: OptimizationSettings,
     executor: concurrent.futures.Executor | None = None,
+    memory_bytes: int = DEFAULT_MEMORY_BYTES,
 ) -> np.ndarray:
     """Main-effect SS (F,) of the ANOVA of the Taguchi S/N of ``inner`` x ``noise`` (aggregated over poses)."""
     estimate = taguchi_estimate(
@@ -239,6 +247,7 @@ def taguchi_anova_importance(
         noise=noise,
         response=settings.response,
         orientation_metric=settings.orientation_metric,
+        memory_bytes=memory_bytes,
         executor=executor,
     )
     mean_square = _aggregate(estimate.mean_square, aggregate)
@@ -260,6 +269,8 @@ def optimize_tolerances(
     progress: Callable[[int, int], None] | None = None,
     yield_target: YieldTarget | None = None,
     executor: concurrent.futures.Executor | None = None,
+    anova_importance: np.ndarray | None = None,
+    memory_bytes: int = DEFAULT_MEMORY_BYTES,
 ) -> OptimizationResult:
     """Allocate the cheapest tolerances meeting ``target``; confirm by Monte Carlo; cross-check by Sobol.
 
@@ -275,7 +286,7 @@ def optimize_tolerances(
     settings : OptimizationSettings, optional
     inner, noise : InnerDesign, NoisePlan, optional
         The study's Taguchi experiment; with ``inner`` (and Sobol enabled) the result ranks the factors by both
-        methods and compares the rankings.
+        methods and compares the rankings (unused when ``anova_importance`` is given).
     progress : callable, optional
         ``progress(done, total)`` of the Monte Carlo confirmation.
     yield_target : YieldTarget, optional
@@ -283,6 +294,12 @@ def optimize_tolerances(
         :mod:`robotol.optimize.yield_target`; the Monte Carlo confirmation also counts the yield.
     executor : concurrent.futures.Executor, optional
         Runs the Monte Carlo, Taguchi and Sobol tasks (:mod:`robotol.evaluate.engine`); same results as serial.
+    anova_importance : ndarray (F,), optional
+        The main-effect SS of the factors in the caller's ANOVA of the Taguchi S/N, aggregated over poses as the
+        target (:func:`robotol.analysis.sensitivity.anova_importance`): ranked against the Sobol indices instead
+        of running the Taguchi estimate and the ANOVA again.
+    memory_bytes : int
+        Working-memory budget of every kinematics evaluation and of a chunk of the exhaustive grid.
     """
     settings = settings or OptimizationSettings()
     factors = tuple(factors)
@@ -306,8 +323,10 @@ def optimize_tolerances(
         "seed": settings.seed,
     }
     yield_allocation = yield_confirmation = None
+    if anova_importance is not None and np.shape(anova_importance) != (len(parameters),):
+        raise RobotolError(f"anova_importance has shape {np.shape(anova_importance)}; expected ({len(parameters)},)")
     if yield_target is None:
-        allocation = allocate(model, costs, target, **search, executor=executor)
+        allocation = allocate(model, costs, target, **search, executor=executor, memory_bytes=memory_bytes)
     else:
         propagation = {
             "response": settings.response,
@@ -321,13 +340,22 @@ def optimize_tolerances(
             yield_target,
             first_order_yields(robot, poses, parameters, yield_target.limit, **propagation),
             **search,
+            memory_bytes=memory_bytes,
         )
         allocation = yield_allocation.allocation
         target = allocation.target
     confirmation = None
     if settings.confirmation_samples > 0:
         confirmation = confirm_by_montecarlo(
-            robot, poses, parameters, allocation.tolerances, target, settings, progress=progress, executor=executor
+            robot,
+            poses,
+            parameters,
+            allocation.tolerances,
+            target,
+            settings,
+            progress=progress,
+            executor=executor,
+            memory_bytes=memory_bytes,
         )
         if yield_target is not None:
             yield_confirmation = confirm_yield(
@@ -339,6 +367,7 @@ def optimize_tolerances(
                 samples=settings.confirmation_samples,
                 seed=settings.confirmation_seed,
                 executor=executor,
+                memory_bytes=memory_bytes,
                 **propagation,
             )
     sobol = ranking = None
@@ -354,14 +383,17 @@ def optimize_tolerances(
             k=settings.k,
             samples=settings.sobol_samples,
             seed=settings.sobol_seed,
+            memory_bytes=memory_bytes,
             executor=executor,
         )
-        if inner is not None:
+        importance = None if anova_importance is None else np.asarray(anova_importance, dtype=float)
+        if importance is None and inner is not None:
             if tuple(inner.parameters) != parameters:
                 raise RobotolError(f"inner design factors {list(inner.parameters)} differ from {list(parameters)}")
             importance = taguchi_anova_importance(
-                robot, poses, inner, noise, target.aggregate, settings, executor=executor
+                robot, poses, inner, noise, target.aggregate, settings, executor=executor, memory_bytes=memory_bytes
             )
+        if importance is not None:
             ranking = rank_agreement(parameters, sobol.total_mean, importance)
     return OptimizationResult(
         factors=factors,

@@ -35,6 +35,7 @@ from robotol.design.factors import ToleranceCases, parameter_flat_indices
 from robotol.errors import RobotolError
 from robotol.evaluate.analytic import response_jacobian
 from robotol.evaluate.analytic_yield import quadratic_form_out_of_spec
+from robotol.evaluate.budget import DEFAULT_MEMORY_BYTES
 from robotol.evaluate.distributions import second_moment
 from robotol.evaluate.montecarlo import montecarlo_estimate
 from robotol.evaluate.poses import NominalPoses
@@ -157,6 +158,7 @@ def allocate_for_yield(
     starts: int,
     pareto_points: int,
     seed: int,
+    memory_bytes: int = DEFAULT_MEMORY_BYTES,
 ) -> YieldAllocation:
     """The cheapest tolerances (on the mean-square optimal path) whose first-order yield meets ``target``.
 
@@ -174,6 +176,7 @@ def allocate_for_yield(
             starts=starts,
             pareto_points=pareto_points,
             seed=seed,
+            memory_bytes=memory_bytes,
         )
 
     _, tightest, loosest = search_range(method, costs, max_combinations)
@@ -269,6 +272,7 @@ def confirm_yield(
     k: float,
     progress=None,
     executor=None,
+    memory_bytes: int = DEFAULT_MEMORY_BYTES,
 ) -> YieldConfirmation:
     """Monte Carlo yield at ``tolerances`` (F,), judged as ``target`` reads it."""
     estimate = montecarlo_estimate(
@@ -283,6 +287,7 @@ def confirm_yield(
         orientation_metric=orientation_metric,
         limit=target.limit,
         spec_poses=target.spec_poses,
+        memory_bytes=memory_bytes,
         progress=progress,
         executor=executor,
     )

@@ -27,6 +27,7 @@ from robotol.evaluate.iso9283 import (
 )
 from robotol.evaluate.poses import joint_poses
 from robotol.kinematics import Robot
+from robotol.study.distribution import deviation_distribution
 from robotol.study.iso9283_section import (
     Iso9283Section,
     iso9283_levels,
@@ -58,13 +59,6 @@ class Iso9283Plan:
     display_unit: str
 
 
-def _distribution(config: StudyConfig, section: Iso9283Section) -> tuple[str, float]:
-    montecarlo = config.estimators.montecarlo
-    distribution = section.distribution or (montecarlo.distribution if montecarlo is not None else "normal")
-    k = section.k if section.k is not None else (montecarlo.k if montecarlo is not None else 1.0)
-    return distribution, k
-
-
 def _cube(study: StudyFile, robot: Robot, section: Iso9283Section) -> tuple[CubePoses, bool]:
     cube_section = section.cube
     tool = None if cube_section.tool_rpy_deg is None else rpy_rotation(cube_section.tool_rpy_deg)
@@ -94,7 +88,7 @@ def iso9283_plan(resolved: ResolvedStudy) -> Iso9283Plan:
         [factor.tolerances[level - 1] for factor, level in zip(resolved.factors, levels, strict=True)], dtype=float
     )
     cube, from_box = _cube(study, robot, section)
-    distribution, k = _distribution(study.config, section)
+    deviations = deviation_distribution(study.config, section)
     limits = section.limits
     unit = limits.unit if limits is not None and limits.unit is not None else robot.length_unit
     ap_limit = None if limits is None else limit_in_robot_unit(limits.ap, limits.unit, robot.length_unit)
@@ -106,8 +100,8 @@ def iso9283_plan(resolved: ResolvedStudy) -> Iso9283Plan:
         cube_from_box=from_box,
         levels=levels,
         tolerances=tolerances,
-        distribution=distribution,
-        k=k,
+        distribution=deviations.distribution,
+        k=deviations.k,
         noise=noise,
         ap_limit=ap_limit,
         rp_limit=rp_limit,

@@ -39,8 +39,10 @@ No user string is ever evaluated: a cost model is one of three named forms with 
 Checks against the rest of the study (every factor has exactly one cost, the unit of ``max_rms_error``) need the
 robot and the factors and happen in ``to_factor_costs`` and the optimisation problem built from it.
 
-``optimize_study(study)`` runs the section of a study file (a path or a loaded ``StudyFile``) and returns the
-typed :class:`robotol.optimize.run.OptimizationResult`; it raises ``StudyFileError`` for a study without one.
+``optimize_study(study)`` runs a study file with the section (through :func:`robotol.study.run_study`, the one
+pipeline) and returns the typed :class:`robotol.optimize.run.OptimizationResult`, ``StudyResult.optimization``; it
+raises ``StudyFileError`` for a study without one. The problem the section poses is built by
+:mod:`robotol.study.optimization`.
 
 Public names: ``OptimizeSection``, ``TargetSection``, ``ReciprocalCostEntry``, ``ExponentialCostEntry``,
 ``TableCostEntry``, ``CostEntry``, ``ConfirmationSection``, ``SobolSection``, ``optimize_study``.
@@ -58,7 +60,6 @@ from pydantic import BaseModel, ConfigDict, Field, field_validator, model_valida
 
 from robotol.errors import StudyFileError
 from robotol.optimize.costs import ExponentialCost, FactorCost, GradeTable, ReciprocalCost
-from robotol.optimize.model import Target
 
 if TYPE_CHECKING:
     from robotol.design.factors import ToleranceFactor
@@ -372,48 +373,20 @@ def _check_tolerance_range(origin: str, name: str, entry, *, is_angle: bool) -> 
             )
 
 
-def _target(section: OptimizeSection, response_unit: str, study) -> Target:
-    target = section.target
-    if target.min_sn_db is not None:
-        return Target("min_sn_db", target.min_sn_db, section.aggregate)
-    if target.unit != response_unit:
-        raise study.error(
-            ("optimize", "target", "unit"),
-            f"got {target.unit!r}; the {section.response} error of this study is in {response_unit!r} "
-            "(units are not converted)",
-        )
-    return Target("max_rms_error", target.max_rms_error, section.aggregate)
-
-
-def _deviation_distribution(config) -> tuple[str, float]:
-    """The Monte Carlo estimator's distribution, else the analytic one's, else normal with k = 1."""
-    montecarlo, analytic = config.estimators.montecarlo, config.estimators.analytic
-    if montecarlo is not None:
-        return montecarlo.distribution, montecarlo.k
-    if analytic is not None and analytic.distribution is not None:
-        return analytic.distribution, analytic.k if analytic.k is not None else 1.0
-    return "normal", 1.0
-
-
-def optimize_evaluations(resolved) -> int:
-    """Roughly the kinematics evaluations the ``[optimize]`` run of a resolved study makes (0 without one):
-    the Monte Carlo confirmation and the Sobol samples, at every pose."""
-    section = resolved.study.config.optimize
-    if section is None:
-        return 0
-    sobol = section.sobol.samples * (len(resolved.factors) + 2) if section.sobol.enabled else 0
-    return (section.montecarlo.samples + sobol) * resolved.poses.count
-
-
 def optimize_study(study, *, progress=None, executor=None) -> OptimizationResult:
-    """Run the ``[optimize]`` section of a study.
+    """Run a study that has an ``[optimize]`` section and return its optimisation.
+
+    A view of :func:`robotol.study.run_study`: the whole study runs once (its estimators and analyses, whose
+    Taguchi ANOVA the Sobol cross-check reuses) and this returns ``StudyResult.optimization``; call ``run_study``
+    to keep the rest.
 
     Parameters
     ----------
-    study : str, PathLike or StudyFile
-        A study file path, or a study already read by :func:`robotol.study.loader.read_study`.
+    study : str, PathLike, StudyFile or ResolvedStudy
+        A study file path, or a study already read (:func:`robotol.study.loader.read_study`) or resolved
+        (:func:`robotol.study.load_study`).
     progress : callable, optional
-        ``progress(done, total)`` of the Monte Carlo confirmation.
+        ``progress(done, total)`` of the run, in kinematics evaluations.
     executor : concurrent.futures.Executor, optional
         Where the kinematics tasks run (a process pool, a dask client's executor); the results do not depend on it.
 
@@ -424,78 +397,19 @@ def optimize_study(study, *, progress=None, executor=None) -> OptimizationResult
     """
     # Imported here: the loader's schema imports this module, so a module-level import would be circular, and
     # validating a study file should not load the estimators.
-    from robotol.optimize.run import OptimizationSettings, optimize_tolerances
     from robotol.study.loader import StudyFile, read_study
-    from robotol.study.resolve import resolve_study
+    from robotol.study.pipeline import run_study
+    from robotol.study.resolve import ResolvedStudy
 
-    if not isinstance(study, str | os.PathLike | StudyFile):
-        raise StudyFileError(f"optimize_study takes a study file path or a StudyFile; got {type(study).__name__}")
-    loaded = study if isinstance(study, StudyFile) else read_study(study)
-    section = loaded.config.optimize
-    if section is None:
+    if not isinstance(study, str | os.PathLike | StudyFile | ResolvedStudy):
+        raise StudyFileError(
+            f"optimize_study takes a study file path or a StudyFile (or a ResolvedStudy); got {type(study).__name__}"
+        )
+    if isinstance(study, str | os.PathLike):
+        study = read_study(study)
+    loaded = study.study if isinstance(study, ResolvedStudy) else study
+    if loaded.config.optimize is None:
         raise StudyFileError(f"{loaded.origin}: has no [optimize] section; add one to optimise tolerances")
-    resolved = resolve_study(loaded)
-    robot, factors = resolved.robot, resolved.factors
-    costs = section.factor_costs(factors, origin=loaded.origin)
-    response_unit = robot.length_unit if section.response == "position" else "deg"
-    distribution, k = _deviation_distribution(loaded.config)
-    yield_target = None
-    if section.target.min_yield is not None:
-        yield_target = _yield_target(section, resolved, loaded)
-        target = Target("max_rms_error", 1.0, "worst")  # replaced by the yield search's RMS ceilings
-    else:
-        target = _target(section, response_unit, loaded)
-    settings = OptimizationSettings(
-        method=section.method,
-        max_combinations=section.max_combinations,
-        starts=section.starts,
-        pareto_points=section.pareto_points,
-        seed=section.montecarlo.seed,
-        response=section.response,
-        orientation_metric=loaded.config.responses.orientation_metric,
-        distribution=distribution,
-        k=k,
-        confirmation_samples=section.montecarlo.samples,
-        confirmation_seed=section.montecarlo.seed,
-        sobol_samples=section.sobol.samples if section.sobol.enabled else 0,
-        sobol_seed=section.sobol.seed,
-    )
-    return optimize_tolerances(
-        robot,
-        resolved.poses,
-        factors,
-        costs,
-        target,
-        settings,
-        inner=resolved.inner,
-        noise=resolved.noise,
-        progress=progress,
-        yield_target=yield_target,
-        executor=executor,
-    )
-
-
-def _yield_target(section: OptimizeSection, resolved, study):
-    """The ``min_yield`` target against the study's ``[spec]`` limit on the optimised response."""
-    from robotol.optimize.yield_target import YieldTarget
-
-    limit = resolved.spec_limit(section.response)
-    if limit is None:
-        raise study.error(
-            ("optimize", "target", "min_yield"),
-            f"a yield target needs a [spec] limit on the {section.response} error, e.g. "
-            '[spec] position = { max = 0.1, unit = "mm" }',
-        )
-    if section.aggregate != "worst":
-        raise study.error(
-            ("optimize", "aggregate"),
-            'a yield target is per pose: use aggregate = "worst" (and target.at for every pose at once)',
-        )
-    return YieldTarget(
-        min_yield=section.target.min_yield,
-        limit=limit.limit,
-        spec_poses=limit.spec_poses,
-        reading=section.target.at or "worst-pose",
-        shown_limit=limit.maximum,
-        shown_unit=limit.unit,
-    )
+    optimization = run_study(study, progress=progress, executor=executor).optimization
+    assert optimization is not None  # the study has an [optimize] section
+    return optimization

@@ -26,7 +26,14 @@ from robotol.evaluate.distributions import second_moment
 from robotol.evaluate.montecarlo import montecarlo_estimate
 from robotol.evaluate.population import PopulationStatistics
 from robotol.evaluate.taguchi import taguchi_estimate
+from robotol.study.distribution import deviation_distribution, first_order_distribution
 from robotol.study.loader import StudyFile, read_study, study_from_config
+from robotol.study.optimization import (
+    optimization_problem,
+    optimize_evaluations,
+    run_optimization,
+    taguchi_importance,
+)
 from robotol.study.resolve import ResolvedStudy, resolve_study
 from robotol.study.result import (
     DesignSummary,
@@ -88,7 +95,7 @@ def planned_evaluations(resolved: ResolvedStudy) -> int:
         per_response += cases * config.estimators.montecarlo.samples * poses
     if "analytic" in resolved.estimators:
         per_response += poses
-    return per_response * len(resolved.responses)
+    return per_response * len(resolved.responses) + optimize_evaluations(resolved)
 
 
 class _Progress:
@@ -189,7 +196,10 @@ def _estimate(
         spread = _distribution_spread(section.distribution, section.k)
         progress.done += result.evaluations
     else:
-        distribution, k = _analytic_distribution(config)
+        # Also without [estimators.analytic]: the tightening screen evaluates sets analytically (a common scale of
+        # every deviation does not change how it ranks them).
+        deviations = first_order_distribution(config)
+        distribution, k = deviations.distribution, deviations.k
         result = analytic_estimate(
             robot,
             cases,
@@ -230,21 +240,6 @@ def _distribution_spread(distribution: str, k: float) -> DeviationSpread:
     return DeviationSpread(
         kind=distribution, k=float(k) if uses_k else None, second_moment=second_moment(distribution, k)
     )
-
-
-def _analytic_distribution(config: StudyConfig) -> tuple[str, float]:
-    """The analytic estimator's deviations: its own settings, else the Monte Carlo ones, else normal k = 1.
-
-    The tightening search screens sets analytically even when the study has no ``[estimators.analytic]``; the
-    fallbacks then apply (a common scale of every deviation does not change how the screen ranks sets).
-    """
-    analytic = config.estimators.analytic
-    montecarlo = config.estimators.montecarlo
-    own_distribution = analytic.distribution if analytic is not None else None
-    own_k = analytic.k if analytic is not None else None
-    distribution = own_distribution or (montecarlo.distribution if montecarlo is not None else "normal")
-    k = own_k if own_k is not None else (montecarlo.k if montecarlo is not None else 1.0)
-    return distribution, k
 
 
 class _DirectSets:
@@ -379,7 +374,7 @@ def run_study(
     progress: ProgressCallback | None = None,
     executor: concurrent.futures.Executor | None = None,
 ) -> StudyResult:
-    """Run a whole study: every estimator on every response, then the analysis of each.
+    """Run a whole study: every estimator on every response, the analysis of each, and ``[optimize]``.
 
     Parameters
     ----------
@@ -398,6 +393,8 @@ def run_study(
         Any problem of the study (one line, naming the file, key and value).
     """
     resolved = load_study(path_or_config)
+    # The optimisation problem is built first: a target that cannot apply is refused before the long run.
+    problem = optimization_problem(resolved)
     tracker = _Progress(progress, planned_evaluations(resolved))
     estimates = []
     populations: dict[str, PopulationStatistics] = {}
@@ -408,6 +405,24 @@ def run_study(
             )
     estimates = tuple(estimates)
     analyses = tuple(_analyse(resolved, estimate, estimates, executor) for estimate in estimates)
+    optimization = None
+    if problem is not None:
+        importance = taguchi_importance(
+            resolved,
+            problem,
+            estimates,
+            analyses,
+            lambda response: _estimate(resolved, "taguchi", response, tracker, executor=executor),
+        )
+        optimization = run_optimization(
+            resolved,
+            problem,
+            importance,
+            memory_bytes=memory_budget(resolved),
+            progress=tracker.partial(1),
+            executor=executor,
+        )
+        tracker.advance(_optimization_evaluations(optimization))
     factors, poses, design = _summaries(resolved)
     config = resolved.study.config
     montecarlo = config.estimators.montecarlo
@@ -429,7 +444,15 @@ def run_study(
         spec=_spec(resolved, populations),
         workspace=workspace_summary(resolved, estimates) if resolved.pose_sets else None,
         identifiability=resolved.identifiability,
+        optimization=optimization,
     )
+
+
+def _optimization_evaluations(optimization) -> int:
+    """The kinematics evaluations of the confirmation and the Sobol indices (for progress)."""
+    confirmation = 0 if optimization.confirmation is None else optimization.confirmation.evaluations
+    sobol = 0 if optimization.sobol is None else optimization.sobol.evaluations
+    return confirmation + sobol
 
 
 def _spec(resolved: ResolvedStudy, populations: dict[str, PopulationStatistics]) -> SpecResult | None:
@@ -439,7 +462,7 @@ def _spec(resolved: ResolvedStudy, populations: dict[str, PopulationStatistics])
     """
     if not resolved.spec_limits:
         return None
-    section = resolved.study.config.estimators.montecarlo
+    deviations = deviation_distribution(resolved.study.config)
     responses = []
     for limit in resolved.spec_limits:
         first_order = analytic_yield(
@@ -447,8 +470,8 @@ def _spec(resolved: ResolvedStudy, populations: dict[str, PopulationStatistics])
             resolved.inner,
             resolved.poses,
             limit.limit,
-            distribution=section.distribution,
-            k=section.k,
+            distribution=deviations.distribution,
+            k=deviations.k,
             response=limit.response,
             orientation_metric=resolved.study.config.responses.orientation_metric,
         )

@@ -20,7 +20,7 @@ import typing
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -35,6 +35,11 @@ from robotol.study.schema import StudyConfig
 from robotol.study.spec_result import SpecResult
 from robotol.study.tightening import DirectTighteningChoice, TighteningBasis
 from robotol.study.workspace import WorkspaceSummary
+
+if TYPE_CHECKING:
+    # Resolved when a result is read back (_field_hints): the allocation stage is not imported to run a study
+    # without [optimize].
+    from robotol.optimize.run import OptimizationResult
 
 RESULT_FORMAT = "robotol-study-result/1"
 AGGREGATES = ("mean", "worst", "pooled")
@@ -296,6 +301,9 @@ class StudyResult:
         ``[[pose_sets]]``; see :mod:`robotol.study.workspace`).
     identifiability : Identifiability or None
         Factors with no first-order effect, or redundant, over the poses (None in results of older versions).
+    optimization : OptimizationResult or None
+        The ``[optimize]`` section's allocation, Monte Carlo confirmation and Sobol cross-check (``None`` without
+        one): what ``robotol optimize`` shows. results.json holds it under ``"optimization"`` only when present.
     """
 
     config: StudyConfig
@@ -315,6 +323,7 @@ class StudyResult:
     spec: SpecResult | None = None
     workspace: WorkspaceSummary | None = None
     identifiability: Identifiability | None = None
+    optimization: OptimizationResult | None = None
 
     @property
     def responses(self) -> tuple[str, ...]:
@@ -419,6 +428,9 @@ def _to_json(value: Any) -> Any:
 def result_to_json_data(result: StudyResult) -> dict[str, Any]:
     """The result as strict-JSON data: NaN becomes ``null``, infinities the strings ``"inf"`` / ``"-inf"``."""
     data = _to_json(result)
+    if result.optimization is None:
+        # Results of studies without [optimize] keep the content they always had.
+        del data["optimization"]
     summary = {
         "format": RESULT_FORMAT,
         "robotol_version": result.robotol_version,
@@ -463,7 +475,7 @@ def _from_json(hint: Any, value: Any) -> Any:
     if hint is SpecResult:
         return SpecResult.from_json_data(value)
     if isinstance(hint, type) and dataclasses.is_dataclass(hint):
-        hints = typing.get_type_hints(hint)
+        hints = _field_hints(hint)
         fields = {field.name for field in dataclasses.fields(hint) if field.init}
         return hint(**{name: _from_json(hints[name], value[name]) for name in fields if name in value})
     if hint is np.ndarray:
@@ -477,6 +489,15 @@ def _from_json(hint: Any, value: Any) -> Any:
         item_hint = arguments[0] if arguments else Any
         return tuple(_from_json(item_hint, item) for item in value)
     return value
+
+
+def _field_hints(cls: type) -> dict[str, Any]:
+    """The resolved type hints of a dataclass's fields (with the names result.py imports only for type checking)."""
+    if cls is StudyResult:
+        from robotol.optimize.run import OptimizationResult
+
+        return typing.get_type_hints(cls, localns={"OptimizationResult": OptimizationResult})
+    return typing.get_type_hints(cls)
 
 
 def result_from_json_data(data: dict[str, Any]) -> StudyResult:
