@@ -5,7 +5,8 @@ Tolerances are in user units: degrees for angles, the robot's length unit for le
 Public names: ``optimization_document(result) -> dict`` (the JSON document; keys in :mod:`robotol.cli.optimize`),
 ``optimization_text(result, document) -> str``, ``infeasible_message(result) -> str`` (the one-line error for a
 target that no allowed tolerance set meets: the target and the best achievable value), ``unconverged_message(result)
--> str`` (the one-line error for a continuous search that did not converge).
+-> str`` (the one-line error for a continuous search that did not converge), ``optimization_lines(result) ->
+tuple[str, ...]`` (the short account of the study report's section on ``[optimize]``).
 """
 
 from __future__ import annotations
@@ -292,3 +293,48 @@ def optimization_text(result: OptimizationResult, data: dict[str, Any]) -> str:
             f"{ranking.most_significant_sobol} (Sobol), {ranking.most_significant_anova} (ANOVA)"
         )
     return "\n".join(lines)
+
+
+def optimization_lines(result: OptimizationResult) -> tuple[str, ...]:
+    """The study report's account of an optimisation: target, method, the tolerances, cost and S/N, or why none.
+
+    An infeasible target or an unconverged search is stated with the one-line message ``robotol optimize`` exits
+    with; the chosen tolerances are then not an answer and are not listed.
+    """
+    lines = [f"Target: {_target_text(result)}.", f"Method: {_method_text(result)}."]
+    if not result.feasible:
+        return (*lines, f"No answer: {infeasible_message(result)}.")
+    allocation = result.allocation
+    if not allocation.converged:
+        return (*lines, f"No answer: {unconverged_message(result)}.")
+    units = result.tolerance_units
+    chosen = result.user_tolerances
+    names = {factor.parameter: factor.name for factor in result.factors}
+    tolerances = ", ".join(
+        f"{parameter}{'' if names[parameter] == parameter else f' ({names[parameter]})'} "
+        f"{format_number(value)} {units[parameter]}"
+        for parameter, value in chosen.items()
+    )
+    lines += [
+        f"Cheapest tolerances: {tolerances}; cost {format_number(allocation.cost)}.",
+        f"S/N (first order): {format_number(allocation.sn_db)} dB, RMS error {format_number(allocation.rms_error)} "
+        f"{allocation.unit}.",
+    ]
+    if result.yield_allocation is not None:
+        lines += [line[:1].upper() + line[1:] + "." for line in _yield_lines(result)]
+    if result.confirmation is not None:
+        confirmation = result.confirmation
+        verdict = (
+            ""
+            if result.yield_allocation is not None
+            else ("; meets the target" if confirmation.meets_target else "; does not meet the target")
+        )
+        lines.append(
+            f"S/N (Monte Carlo, {confirmation.samples} samples per pose): {format_number(confirmation.sn_db)} dB"
+            f"{verdict}."
+        )
+    if allocation.widenable:
+        widenable = ", ".join(allocation.widenable)
+        lines.append(f"Could be widened at no loss: {widenable} (robotol optimize says how far).")
+    lines.append("robotol optimize shows the whole result (shares, widening limits, Sobol indices and their ranking).")
+    return tuple(lines)

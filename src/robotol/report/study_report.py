@@ -32,6 +32,8 @@ from robotol.report.document import (
 from robotol.report.figures import Figure, study_figures
 from robotol.report.format import format_number
 from robotol.report.metric_text import rpy_warning_lines
+from robotol.report.optimize_text import optimization_lines
+from robotol.report.pareto import pareto_figure
 from robotol.report.tables import csv_text
 from robotol.report.workspace_figures import workspace_figures
 from robotol.report.workspace_text import workspace_blocks, workspace_findings
@@ -431,7 +433,7 @@ def _analysis_blocks(result: StudyResult, analysis: StudyAnalysis, figures: dict
 
 def study_document(result: StudyResult, figures: tuple[Figure, ...] | None = None) -> Document:
     """The report of ``result`` as a :class:`Document` (figures drawn if not given)."""
-    drawn = study_figures(result) + workspace_figures(result) if figures is None else figures
+    drawn = _report_figures(result) if figures is None else figures
     by_name = {figure.name: figure for figure in drawn}
     blocks: list[Block] = []
     if result.config.study.description:
@@ -471,8 +473,21 @@ def study_document(result: StudyResult, figures: tuple[Figure, ...] | None = Non
             if key in by_name:
                 blocks.append(FigureBlock(by_name[key]))
     blocks += workspace_blocks(result, by_name)
+    if result.optimization is not None:
+        blocks += [Heading("Cheapest tolerances ([optimize])"), Bullets(optimization_lines(result.optimization))]
+        if "pareto" in by_name:
+            blocks.append(FigureBlock(by_name["pareto"]))
     blocks += [Heading("Kinematics evaluations"), TableBlock(evaluations_table(result))]
     return Document(f"robotol study: {result.config.study.name}", tuple(blocks))
+
+
+def _report_figures(result: StudyResult) -> tuple[Figure, ...]:
+    """Every figure of the report: the study's, the workspace's, and the Pareto front of a feasible optimisation."""
+    figures = study_figures(result) + workspace_figures(result)
+    optimization = result.optimization
+    if optimization is not None and optimization.feasible and optimization.allocation.converged:
+        figures += (pareto_figure(optimization),)
+    return figures
 
 
 def write_study_report(
@@ -494,7 +509,7 @@ def write_study_report(
     OutputError
         If the directory cannot be written safely.
     """
-    figures = study_figures(result) + workspace_figures(result)
+    figures = _report_figures(result)
     document = study_document(result, figures)
     with atomic_directory(directory, force=force) as staging:
         (staging / "results.json").write_text(result_json_text(result), encoding="utf-8")
