@@ -9,24 +9,20 @@ aliased with another term is refused with a one-line error.
 
 The ANOVA is run on the per-run S/N (Taguchi's analysis) unless ``--anova-on raw`` asks for the raw responses
 (replicates as error). Levels are shown 1-based, as in Taguchi's tables.
+
+A shell over :func:`robotol.study.measured.analyze_measurements` (the analysis) and
+:func:`robotol.report.analysis_text.measured_document` (its JSON document): it parses the flags and prints.
 """
 
 from __future__ import annotations
 
 import argparse
-import math
-from typing import TYPE_CHECKING
 
 from robotol.cli._arguments import number
 from robotol.cli._output import add_format_option, print_json
 from robotol.errors import DesignError
 from robotol.files import parse_integer
 from robotol.options import SN_KINDS
-
-if TYPE_CHECKING:
-    import numpy as np
-
-FULL_FACTORIAL_NAMES = ("full-factorial", "full")
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -82,138 +78,50 @@ def _integers(text: str, what: str) -> list[int]:
         raise DesignError(f"{what} {text!r}: expected comma-separated whole numbers") from None
 
 
-def _level_table(arguments: argparse.Namespace, factors: list[str]) -> tuple[str, np.ndarray, list[int] | None]:
-    from robotol.design import full_factorial, get_array
+def _design_options(arguments: argparse.Namespace, factors: list[str]) -> dict:
+    """``columns`` and ``levels`` from their flags, each refused where it does not apply (in the flags' words)."""
+    from robotol.study.measured import FULL_FACTORIAL_NAMES
 
     if arguments.array.lower() in FULL_FACTORIAL_NAMES:
         if arguments.columns:
             raise DesignError("--columns does not apply to --array full-factorial (one column per factor)")
-        levels = _integers(arguments.levels, "--levels") if arguments.levels else [2] * len(factors)
-        if len(levels) != len(factors):
+        levels = _integers(arguments.levels, "--levels") if arguments.levels else None
+        if levels is not None and len(levels) != len(factors):
             raise DesignError(f"--levels {arguments.levels!r} gives {len(levels)} counts for {len(factors)} factors")
-        array = full_factorial(levels)
-        return array.name, array.table, None
+        return {"levels": levels}
     if arguments.levels:
         raise DesignError("--levels applies only to --array full-factorial; an array fixes its own levels")
-    array = get_array(arguments.array)
-    columns = _integers(arguments.columns, "--columns") if arguments.columns else list(range(1, len(factors) + 1))
+    if not arguments.columns:
+        return {}
+    columns = _integers(arguments.columns, "--columns")
     if len(columns) != len(factors):
         raise DesignError(f"--columns {arguments.columns!r} gives {len(columns)} columns for {len(factors)} factors")
-    bad = [column for column in columns if not 1 <= column <= array.columns]
-    if bad:
-        raise DesignError(f"column {bad[0]} is not a column of {array.name} (1 .. {array.columns})")
     if len(set(columns)) != len(columns):
         raise DesignError(f"--columns {arguments.columns!r} assigns one column to two factors")
-    return array.name, array.table[:, [column - 1 for column in columns]], columns
-
-
-def _aliases(arguments: argparse.Namespace, factors: list[str], columns: list[int] | None) -> list[dict] | None:
-    """The effects that share columns with unrequested two-factor interactions (None for a full factorial)."""
-    if columns is None:
-        return None
-    from robotol.analysis import parse_term
-    from robotol.design import get_array
-    from robotol.design.resolution import describe_placement
-
-    pairs = []
-    for item in _split(arguments.interactions):
-        term = parse_term(item, factors)
-        if len(term) == 2:
-            pairs.append(term)
-    placement = describe_placement(get_array(arguments.array), [column - 1 for column in columns], pairs, names=factors)
-    return [{"effect": alias.effect, "aliased_with": list(alias.aliased_with)} for alias in placement.aliases]
-
-
-def _number(value: float) -> float | None:
-    return None if value is None or not math.isfinite(value) else float(value)
+    return {"columns": columns}
 
 
 def _run(arguments: argparse.Namespace) -> int:
-    import numpy as np
-
-    from robotol.analysis import anova, measured_sn, predict, read_measurements, response_table
-    from robotol.report.analysis_text import analysis_text
+    from robotol.report.analysis_text import analysis_text, measured_document
+    from robotol.study.measured import analyze_measurements
 
     factors = _split([arguments.factors])
     if not factors:
         raise DesignError("--factors is empty; give the factor names, comma-separated")
-    array_name, table, columns = _level_table(arguments, factors)
-    measurements = read_measurements(arguments.data, runs=table.shape[0])
-    sn = measured_sn(measurements, arguments.sn)
-    interactions = _split(arguments.interactions)
-    pool_items = _split(arguments.pool)
-    auto_pool = "auto" in pool_items
-    pool = [item for item in pool_items if item != "auto"]
-    values = sn if arguments.anova_on == "sn" else measurements.values
-    result = anova(table, values, factors, interactions, pool=pool, auto_pool=auto_pool, alpha=arguments.alpha)
-    responses = response_table(table, sn, factors, measurements.values)
-    significant = result.significant(arguments.alpha)
-    best = np.array([line.best_level for line in responses.factors])
-    prediction = predict(table, sn, factors, significant, best) if arguments.anova_on == "sn" else None
-
-    document = {
-        "data": str(arguments.data),
-        "array": array_name,
-        "aliases": _aliases(arguments, factors, columns),
-        "factors": [
-            {"name": name, "column": None if columns is None else columns[index]} for index, name in enumerate(factors)
-        ],
-        "sn_kind": arguments.sn,
-        "runs": measurements.runs,
-        "replicates": measurements.replicates,
-        "sn": [float(value) for value in sn],
-        "response_table": {
-            "grand_mean_sn": responses.grand_mean_sn,
-            "grand_mean_response": responses.grand_mean_response,
-            "factors": [
-                {
-                    "factor": line.factor,
-                    "sn_means": line.sn_means.tolist(),
-                    "response_means": line.response_means.tolist(),
-                    "delta": line.delta,
-                    "response_delta": line.response_delta,
-                    "rank": line.rank,
-                    "best_level": line.best_level + 1,
-                }
-                for line in responses.factors
-            ],
-        },
-        "anova_on": arguments.anova_on,
-        "anova": [
-            {
-                "source": row.source,
-                "df": row.df,
-                "ss": row.ss,
-                "ms": _number(row.ms),
-                "f": _number(row.f),
-                "p": _number(row.p),
-                "contribution_percent": _number(row.contribution_percent),
-                "pooled": row.pooled,
-            }
-            for row in result.rows
-        ],
-        "pooling_rule": result.pooling_rule,
-        "warnings": list(result.warnings),
-        "significant": list(significant),
-        "lenth": None
-        if result.lenth is None
-        else {
-            "sources": list(result.lenth.sources),
-            "effects": result.lenth.effects.tolist(),
-            "pseudo_standard_error": result.lenth.pseudo_standard_error,
-            "margin_of_error": result.lenth.margin_of_error,
-            "simultaneous_margin_of_error": result.lenth.simultaneous_margin_of_error,
-            "significant": list(result.lenth.significant),
-        },
-        "prediction": None
-        if prediction is None
-        else {
-            "levels": (prediction.settings[0] + 1).tolist(),
-            "terms": list(prediction.terms),
-            "predicted_sn": float(prediction.predicted[0]),
-            "observed_sn": _number(float(prediction.observed[0])),
-        },
-    }
+    pool = _split(arguments.pool)
+    result = analyze_measurements(
+        arguments.data,
+        array=arguments.array,
+        factors=factors,
+        **_design_options(arguments, factors),
+        interactions=_split(arguments.interactions),
+        sn=arguments.sn,
+        pool=[item for item in pool if item != "auto"],
+        auto_pool="auto" in pool,
+        anova_on=arguments.anova_on,
+        alpha=arguments.alpha,
+    )
+    document = measured_document(result)
     if arguments.format == "json":
         print_json(document)
     else:

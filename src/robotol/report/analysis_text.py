@@ -1,13 +1,95 @@
 """The terminal text of ``robotol analyze``: the analysis of measured data, rounded for reading.
 
-Public names: ``analysis_text(document) -> str``, from the JSON document the command prints with ``--format json``
-(levels and the predicted settings 1-based; a missing value is ``None``).
+Public names: ``measured_document(result) -> dict``, the JSON document the command prints with ``--format json``
+(levels and the predicted settings 1-based; a missing value is ``None``), of a
+:class:`robotol.study.measured.MeasuredAnalysis`; ``analysis_text(document) -> str``, from that document.
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
-from typing import Any
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from robotol.study.measured import MeasuredAnalysis
+
+
+def _number(value: float | None) -> float | None:
+    return None if value is None or not math.isfinite(value) else float(value)
+
+
+def measured_document(result: MeasuredAnalysis) -> dict[str, Any]:
+    """The JSON document of an analysis of measured data (the keys ``robotol analyze --format json`` prints)."""
+    responses = result.response_table
+    variance = result.anova
+    prediction = result.prediction
+    return {
+        "data": result.source,
+        "array": result.array,
+        "aliases": None
+        if result.aliases is None
+        else [{"effect": alias.effect, "aliased_with": list(alias.aliased_with)} for alias in result.aliases],
+        "factors": [
+            {"name": name, "column": None if result.columns is None else result.columns[index]}
+            for index, name in enumerate(result.factors)
+        ],
+        "sn_kind": result.sn_kind,
+        "runs": result.runs,
+        "replicates": result.replicates,
+        "sn": [float(value) for value in result.sn],
+        "response_table": {
+            "grand_mean_sn": responses.grand_mean_sn,
+            "grand_mean_response": responses.grand_mean_response,
+            "factors": [
+                {
+                    "factor": line.factor,
+                    "sn_means": line.sn_means.tolist(),
+                    "response_means": line.response_means.tolist(),
+                    "delta": line.delta,
+                    "response_delta": line.response_delta,
+                    "rank": line.rank,
+                    "best_level": line.best_level + 1,
+                }
+                for line in responses.factors
+            ],
+        },
+        "anova_on": result.anova_on,
+        "anova": [
+            {
+                "source": row.source,
+                "df": row.df,
+                "ss": row.ss,
+                "ms": _number(row.ms),
+                "f": _number(row.f),
+                "p": _number(row.p),
+                "contribution_percent": _number(row.contribution_percent),
+                "pooled": row.pooled,
+            }
+            for row in variance.rows
+        ],
+        "pooling_rule": variance.pooling_rule,
+        "warnings": list(variance.warnings),
+        "significant": list(result.significant),
+        "lenth": None
+        if variance.lenth is None
+        else {
+            "sources": list(variance.lenth.sources),
+            "effects": variance.lenth.effects.tolist(),
+            "pseudo_standard_error": variance.lenth.pseudo_standard_error,
+            "margin_of_error": variance.lenth.margin_of_error,
+            "simultaneous_margin_of_error": variance.lenth.simultaneous_margin_of_error,
+            "significant": list(variance.lenth.significant),
+        },
+        "prediction": None
+        if prediction is None
+        else {
+            "levels": (prediction.settings[0] + 1).tolist(),
+            "terms": list(prediction.terms),
+            "predicted_sn": float(prediction.predicted[0]),
+            "observed_sn": _number(float(prediction.observed[0])),
+        },
+    }
 
 
 def _cell(value: float | None, width: int = 10, digits: int = 4) -> str:

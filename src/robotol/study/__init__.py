@@ -2,8 +2,9 @@
 
 Public names
 ------------
-run_study(path_or_config, *, progress=None) -> StudyResult
-    Read, validate, resolve and run a study; every problem is a one-line ``StudyFileError``.
+run_study(path_or_config, *, progress=None, executor=None) -> StudyResult
+    Read, validate, resolve and run a study (its estimators, analyses and ``[optimize]``, whose result is
+    ``StudyResult.optimization``); every problem is a one-line ``StudyFileError``.
 load_study(path_or_config) -> ResolvedStudy
     Read, validate and resolve (robot, IK targets, designs) without running; what ``robotol validate`` does.
 read_study(path) -> StudyFile, study_from_text, study_from_config
@@ -19,6 +20,8 @@ result_tables(result) -> tuple[ResultTable, ...]
     The result as tables of raw values with units in the headers.
 starter_study(robot_name) -> str
     The commented starter file ``robotol init`` writes.
+analyze_measurements(data, *, array, factors, ...) -> MeasuredAnalysis
+    The Taguchi analysis of measured data (what ``robotol analyze`` runs).
 """
 
 from __future__ import annotations
@@ -32,6 +35,8 @@ _PUBLIC = {
     "read_study": "robotol.study.loader",
     "study_from_config": "robotol.study.loader",
     "study_from_text": "robotol.study.loader",
+    "MeasuredAnalysis": "robotol.study.measured",
+    "analyze_measurements": "robotol.study.measured",
     "load_study": "robotol.study.pipeline",
     "planned_evaluations": "robotol.study.pipeline",
     "run_study": "robotol.study.pipeline",
