@@ -183,3 +183,9 @@ def test_a_bad_target_is_refused_before_the_estimators_run(tmp_path, monkeypatch
     monkeypatch.setattr(pipeline, "montecarlo_estimate", refuse)
     with pytest.raises(Exception, match=r"optimize\.target\.unit.*'mm'.*'cm'"):
         run_study(path)
+
+
+def test_validate_refuses_a_target_the_run_would_refuse(tmp_path, capsys):
+    path = _study(tmp_path, ("target = { min_sn_db = 22.0 }", "target = { min_yield = 0.99 }"))
+    assert main(["validate", str(path)]) == 2
+    assert "a yield target needs a [spec] limit on the position error" in capsys.readouterr().err

@@ -56,7 +56,8 @@ ProgressCallback = Callable[[int, int], None]
 
 
 def load_study(path_or_config: str | os.PathLike[str] | StudyConfig | StudyFile | ResolvedStudy) -> ResolvedStudy:
-    """Read (if a path), validate and resolve a study; every problem is a one-line ``StudyFileError``.
+    """Read (if a path), validate and resolve a study (``[optimize]`` included); every problem is a one-line
+    ``StudyFileError``.
 
     A study that is already resolved is returned as it is, so a caller that resolved it once (to size a worker
     pool, say) does not resolve it again.
@@ -71,7 +72,11 @@ def load_study(path_or_config: str | os.PathLike[str] | StudyConfig | StudyFile 
         study = read_study(Path(path_or_config))
     else:
         raise RobotolError(f"run_study takes a study file path or a StudyConfig; got {type(path_or_config).__name__}")
-    return resolve_study(study)
+    resolved = resolve_study(study)
+    # An [optimize] target that cannot apply (a unit that is not the response's, a yield without a [spec] limit)
+    # is refused here, so robotol validate finds it too, not only the run.
+    optimization_problem(resolved)
+    return resolved
 
 
 def memory_budget(resolved: ResolvedStudy) -> int:
