@@ -64,7 +64,7 @@ class OptimizationSettings:
     orientation_metric : {"rpy", "geodesic"}
     distribution : {"normal", "uniform", "truncated-normal"}
     k : float
-        sigma = tolerance / k (the study's Monte Carlo distribution).
+        sigma = tolerance / k (a study's first-order distribution, robotol.study.distribution).
     confirmation_samples : int
         Monte Carlo samples per pose of the confirmation (0: no confirmation).
     confirmation_seed : int

@@ -27,7 +27,7 @@ Example (tolerances in user units: degrees for angles, the robot's length unit f
     tolerances = [0.01, 0.02, 0.05]
     costs = [9.0, 4.0, 1.0]
 
-    [optimize.montecarlo]          # confirmation of the optimum (distribution: the study's Monte Carlo one)
+    [optimize.montecarlo]          # confirmation of the optimum (distribution: the study's first-order one)
     samples = 100000
     seed = 1
 
