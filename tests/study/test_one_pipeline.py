@@ -189,3 +189,21 @@ def test_validate_refuses_a_target_the_run_would_refuse(tmp_path, capsys):
     path = _study(tmp_path, ("target = { min_sn_db = 22.0 }", "target = { min_yield = 0.99 }"))
     assert main(["validate", str(path)]) == 2
     assert "a yield target needs a [spec] limit on the position error" in capsys.readouterr().err
+
+
+def test_a_yield_optimisation_reads_back_and_shows_in_the_report(tmp_path, capsys):
+    path = _study(
+        tmp_path,
+        ("target = { min_sn_db = 22.0 }", "target = { min_yield = 0.95 }"),
+        ("[optimize]\n", '[spec]\nposition = { max = 2.0, unit = "mm" }\n\n[optimize]\n'),
+    )
+    out = tmp_path / "out"
+    assert main(["run", str(path), "--out", str(out)]) == 0
+    back = load_results(out / "results.json")
+    found = back.optimization.yield_allocation
+    assert found is not None and found.target.min_yield == 0.95 and found.first_order_yield >= 0.95
+    np.testing.assert_array_equal(found.target.spec_poses, [True] * len(back.poses.names))
+    assert back.optimization.yield_confirmation.samples == 2000
+    report = (out / "report.md").read_text(encoding="utf-8")
+    assert "Target: min_yield = 0.95 (position error within 2 mm at the worst spec pose, first order)." in report
+    assert "Yield (Monte Carlo, 2000 robots, worst spec pose)" in report
