@@ -411,5 +411,6 @@ def optimize_study(study, *, progress=None, executor=None) -> OptimizationResult
     if loaded.config.optimize is None:
         raise StudyFileError(f"{loaded.origin}: has no [optimize] section; add one to optimise tolerances")
     optimization = run_study(study, progress=progress, executor=executor).optimization
-    assert optimization is not None  # the study has an [optimize] section
+    if optimization is None:  # run_study runs every [optimize] section: a broken invariant, not bad input
+        raise RuntimeError(f"{loaded.origin}: run_study returned no optimisation for an [optimize] section")
     return optimization
