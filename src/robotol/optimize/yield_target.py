@@ -36,6 +36,7 @@ from robotol.display import Displayed, frame_from_columns, freeze_arrays
 from robotol.errors import RobotolError
 from robotol.evaluate.analytic import response_jacobian
 from robotol.evaluate.analytic_yield import quadratic_form_out_of_spec
+from robotol.evaluate.budget import DEFAULT_MEMORY_BYTES
 from robotol.evaluate.distributions import second_moment
 from robotol.evaluate.montecarlo import montecarlo_estimate
 from robotol.evaluate.poses import NominalPoses
@@ -186,6 +187,7 @@ def allocate_for_yield(
     starts: int,
     pareto_points: int,
     seed: int,
+    memory_bytes: int = DEFAULT_MEMORY_BYTES,
 ) -> YieldAllocation:
     """The cheapest tolerances (on the mean-square optimal path) whose first-order yield meets ``target``.
 
@@ -203,6 +205,7 @@ def allocate_for_yield(
             starts=starts,
             pareto_points=pareto_points,
             seed=seed,
+            memory_bytes=memory_bytes,
         )
 
     _, tightest, loosest = search_range(method, costs, max_combinations)
@@ -317,6 +320,7 @@ def confirm_yield(
     k: float,
     progress=None,
     executor=None,
+    memory_bytes: int = DEFAULT_MEMORY_BYTES,
 ) -> YieldConfirmation:
     """Monte Carlo yield at ``tolerances`` (F,), judged as ``target`` reads it."""
     estimate = montecarlo_estimate(
@@ -331,6 +335,7 @@ def confirm_yield(
         orientation_metric=orientation_metric,
         limit=target.limit,
         spec_poses=target.spec_poses,
+        memory_bytes=memory_bytes,
         progress=progress,
         executor=executor,
     )

@@ -88,7 +88,7 @@ def from_dict(kind: Any, data: Any) -> Any:
     if codec is not None:
         return codec[1](data)
     if isinstance(kind, type) and dataclasses.is_dataclass(kind):
-        hints = typing.get_type_hints(kind)
+        hints = _field_hints(kind)
         fields = {field.name for field in dataclasses.fields(kind) if field.init}
         return kind(**{name: from_dict(hints[name], data[name]) for name in fields if name in data})
     if isinstance(kind, type) and issubclass(kind, enum.Enum):
@@ -108,6 +108,15 @@ def from_dict(kind: Any, data: Any) -> Any:
         item_kind = arguments[0] if arguments else Any
         return tuple(from_dict(item_kind, item) for item in data)
     return data
+
+
+def _field_hints(kind: type) -> dict[str, Any]:
+    """The resolved type hints of a dataclass's fields (with the names result.py imports only for type checking)."""
+    if kind is StudyResult:
+        from robotol.optimize.run import OptimizationResult
+
+        return typing.get_type_hints(kind, localns={"OptimizationResult": OptimizationResult})
+    return typing.get_type_hints(kind)
 
 
 def _spec_response_to_dict(spec: SpecResponse) -> dict[str, Any]:
@@ -245,6 +254,9 @@ register_codec(ResponseTable, ResponseTable.to_dict, ResponseTable.from_dict)
 def result_to_json_data(result: StudyResult) -> dict[str, Any]:
     """The result as strict-JSON data: NaN becomes ``null``, infinities the strings ``"inf"`` / ``"-inf"``."""
     data = to_dict(result)
+    if result.optimization is None:
+        # Results of studies without [optimize] keep the content they always had.
+        del data["optimization"]
     summary = {
         "format": RESULT_FORMAT,
         "robotol_version": result.robotol_version,

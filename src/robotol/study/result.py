@@ -13,7 +13,7 @@ Public names: ``StudyResult``, ``SNEstimate``, ``DeviationSpread``, ``StudyAnaly
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -28,6 +28,11 @@ from robotol.options import RESPONSES
 from robotol.study.schema import StudyConfig
 from robotol.study.spec_result import SpecResult
 from robotol.study.workspace import WorkspaceSummary
+
+if TYPE_CHECKING:
+    # Resolved when a result is read back (robotol.study.codec): the allocation stage is not imported to run a
+    # study without [optimize].
+    from robotol.optimize.run import OptimizationResult
 
 
 @dataclass(frozen=True, repr=False)
@@ -415,6 +420,9 @@ class StudyResult(Displayed):
         ``[[pose_sets]]``; see :mod:`robotol.study.workspace`).
     identifiability : Identifiability or None
         Factors with no first-order effect, or redundant, over the poses (None in results of older versions).
+    optimization : OptimizationResult or None
+        The ``[optimize]`` section's allocation, Monte Carlo confirmation and Sobol cross-check (``None`` without
+        one): what ``robotol optimize`` shows. results.json holds it under ``"optimization"`` only when present.
     """
 
     config: StudyConfig
@@ -434,6 +442,7 @@ class StudyResult(Displayed):
     spec: SpecResult | None = None
     workspace: WorkspaceSummary | None = None
     identifiability: Identifiability | None = None
+    optimization: OptimizationResult | None = None
 
     @property
     def responses(self) -> tuple[str, ...]:
