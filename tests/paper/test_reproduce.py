@@ -11,7 +11,7 @@ from robotol.design import get_array
 from robotol.errors import RobotolError
 from robotol.paper import anomalies, printed
 from robotol.paper.comparison import CaseTableComparison
-from robotol.paper.reproduce import _case_table, _run, reproduce_paper, study_path
+from robotol.paper.reproduce import _case_table, _resolve, reproduce_paper, study_path
 from robotol.study import load_study, run_study
 from robotol.study.schema import StudyConfig
 
@@ -48,7 +48,7 @@ def test_comparison_holds_every_table_in_the_paper_order(comparison):
 
 
 def test_same_seed_is_bit_identical_and_the_seed_only_moves_monte_carlo():
-    first, again, other = _run("two_link", 0), _run("two_link", 0), _run("two_link", 5)
+    first, again, other = (run_study(_resolve("two_link", seed)) for seed in (0, 0, 5))
     np.testing.assert_array_equal(
         first.estimate("position", "montecarlo").sn, again.estimate("position", "montecarlo").sn
     )

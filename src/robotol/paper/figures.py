@@ -23,6 +23,9 @@ _STUDY_NAMES = {"two_link": "two-link arm", "rhino": "Rhino robot"}
 # Legends sit to the right of the axes, outside the data (a test checks they overlap no axes and that every label
 # lies inside the canvas).
 _LEGEND = {"loc": "upper left", "bbox_to_anchor": (1.01, 1.0), "borderaxespad": 0.0, "fontsize": 8}
+# Axes titles sit where matplotlib would put them (no ticks or labels on top of any axes), given explicitly: the
+# automatic placement measures every tick label of the axes on each draw to find the same place.
+_TITLE = {"y": 1.0}
 
 
 def _subplots(*args, adjust: dict[str, float], **options):
@@ -101,7 +104,7 @@ def _anova_figure(tables: dict[str, AnovaTableComparison]) -> tuple[str, str, Ma
         axis.bar(positions - 0.2, table.printed.ss, 0.4, color="grey", label="paper (printed SS)")
         axis.bar(positions + 0.2, table.ss, 0.4, color="tab:blue", label="robotol (SS of its Taguchi S/N)")
         axis.set_xticks(positions, [source.replace("theta", "θ").replace(" x ", "×") for source in table.sources])
-        axis.set_title(f"Table {key} ({table.printed.response})")
+        axis.set_title(f"Table {key} ({table.printed.response})", **_TITLE)
         axis.set_ylabel("sum of squares (dB²)")
         axis.grid(alpha=0.3, axis="y")
     # One legend for the three panels, between the title and the axes.
@@ -138,7 +141,7 @@ def _residual_figure(anomaly: Anomaly) -> tuple[str, str, MatplotlibFigure]:
     axis.set_xticks(cases[::2])
     axis.legend(**_LEGEND)
     axis.grid(alpha=0.3)
-    axis.set_title("Table 3: residual of the printed Taguchi column")
+    axis.set_title("Table 3: residual of the printed Taguchi column", **_TITLE)
     caption = (
         "Anomaly 3: the printed Taguchi S/N of Table 3 minus robotol's, per case, in dB; a smooth computation "
         "(robotol's analytic against its Taguchi, black) has no such scatter, and rounding explains only the green "
@@ -163,7 +166,7 @@ def _three_sigma_figure(anomaly: Anomaly) -> tuple[str, str, MatplotlibFigure]:
     axis.set_xticks(cases)
     axis.legend(**_LEGEND)
     axis.grid(alpha=0.3)
-    axis.set_title('Table 1: Monte Carlo under three readings of "tolerance"')
+    axis.set_title('Table 1: Monte Carlo under three readings of "tolerance"', **_TITLE)
     caption = (
         "Anomaly 7: Table 1's Monte Carlo column against robotol's Monte Carlo with sigma = tol (the one that "
         "matches), uniform on +-tol (+4.77 dB) and sigma = tol/3 (the text's '3 sigma', +9.54 dB); S/N in dB."

@@ -40,7 +40,7 @@ from robotol.paper.printed import (
     PrintedImprovement,
 )
 from robotol.paper.table4 import table4_as_published
-from robotol.study import StudyConfig, StudyResult, load_study, run_study
+from robotol.study import ResolvedStudy, StudyConfig, StudyResult, load_study, read_study, run_study
 
 STUDY_FILES: dict[str, str] = {"two_link": "two_link.toml", "rhino": "rhino.toml"}
 """The Monte Carlo seed ``robotol paper`` uses unless told otherwise. With 10,000 samples a seed moves every S/N by
@@ -72,14 +72,17 @@ def _with_montecarlo(config: StudyConfig, **changes) -> StudyConfig:
     return StudyConfig.from_mapping(mapping)
 
 
-def _run(study: str, seed: int | None, executor=None) -> StudyResult:
+def _resolve(study: str, seed: int | None) -> ResolvedStudy:
+    """The shipped study ``study`` resolved, with its Monte Carlo seed replaced by ``seed`` (unless ``None``).
+
+    Resolved once: the run and the as-published Table 4 and "3 sigma" recomputations share it.
+    """
     path = study_path(study)
     if seed is None:
-        return run_study(path, executor=executor)
-    config = load_study(path).study.config
-    full = config.to_mapping()
+        return load_study(path)
+    full = read_study(path).config.to_mapping()
     full["estimators"]["montecarlo"]["seed"] = seed
-    return run_study(StudyConfig.from_mapping(full), executor=executor)
+    return load_study(StudyConfig.from_mapping(full))
 
 
 def _check_cases(result: StudyResult, printed: PrintedCaseTable) -> None:
@@ -182,16 +185,15 @@ def _montecarlo_variant(config: StudyConfig, executor=None, **changes) -> np.nda
     return result.estimate("position", "montecarlo").sn[:, 0]
 
 
-def _three_sigma_yield(config: StudyConfig, executor=None) -> anomalies.ThreeSigmaYield:
+def _three_sigma_yield(resolved: ResolvedStudy, executor=None) -> anomalies.ThreeSigmaYield:
     """The paper's Monte Carlo robots (sigma = tolerance) at the tightest case against the tolerance-derived error.
 
     The tolerance-derived error is sqrt(trace(J Sigma J^T)) with sigma = tolerance, i.e. sqrt(sum (t_i |J_i|)^2):
     what the text's "3 sigma" makes the error's 3 sigma. The same draws as the paper's column (seed, samples).
     """
-    resolved = load_study(config)
     tightest = int(np.argmin(np.sum(resolved.inner.levels, axis=1)))
     cases = ToleranceCases(resolved.inner.parameters, np.asarray(resolved.inner.tolerances)[tightest : tightest + 1])
-    section = config.estimators.montecarlo
+    section = resolved.study.config.estimators.montecarlo
     covariance = error_covariances(resolved.robot, cases, resolved.poses, distribution="normal", k=1.0)[0, 0]
     error = math.sqrt(float(np.trace(covariance)))
     sampled = montecarlo_estimate(
@@ -238,10 +240,12 @@ def reproduce_paper(seed: int | None = DEFAULT_SEED, *, executor=None) -> PaperC
     """
     if seed is not None and (isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**63):
         raise StudyFileError(f"Monte Carlo seed {seed!r}: expected an integer from 0 to 2^63 - 1")
-    two_link = _run("two_link", seed, executor)
-    rhino = _run("rhino", seed, executor)
-    resolved = load_study(study_path("rhino") if seed is None else rhino.config)
-    as_published = table4_as_published(resolved.robot, resolved.inner, resolved.poses, noise=resolved.noise)[:, 0]
+    two_link_study, rhino_study = _resolve("two_link", seed), _resolve("rhino", seed)
+    two_link = run_study(two_link_study, executor=executor)
+    rhino = run_study(rhino_study, executor=executor)
+    as_published = table4_as_published(
+        rhino_study.robot, rhino_study.inner, rhino_study.poses, noise=rhino_study.noise
+    )[:, 0]
     case_tables = {
         "1": _case_table(two_link, CASE_TABLES["1"], None),
         "3": _case_table(rhino, CASE_TABLES["3"], None),
@@ -274,7 +278,9 @@ def reproduce_paper(seed: int | None = DEFAULT_SEED, *, executor=None) -> PaperC
         anomalies.table4_running_sum(case_tables["4"], by_case[("4", 18)]),
         anomalies.table5_f_value(anova_tables["5"]),
         anomalies.table6_unreproducible(case_tables["4"], anova_tables["6"]),
-        anomalies.three_sigma_wording(case_tables["1"], sigma_third, uniform, _three_sigma_yield(config, executor)),
+        anomalies.three_sigma_wording(
+            case_tables["1"], sigma_third, uniform, _three_sigma_yield(two_link_study, executor)
+        ),
     )
     used_seed = seed if seed is not None else int(two_link.seed if two_link.seed is not None else 0)
     return PaperComparison(
