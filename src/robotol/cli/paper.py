@@ -9,6 +9,8 @@ complete or not at all, and an existing non-empty one is refused unless ``--forc
 from __future__ import annotations
 
 import argparse
+import gc
+import importlib
 import sys
 
 from robotol.atomic import atomic_directory, check_output_directory
@@ -46,8 +48,28 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.set_defaults(handler=run)
 
 
+def _import_frozen(*modules: str) -> None:
+    """Import ``modules`` with the cyclic garbage collector paused, then freeze what is imported.
+
+    The command's imports (numpy, scipy.special, the pydantic models, matplotlib) leave about 10^5 long-lived
+    objects and no garbage. In the collector's generations every full collection of the run would walk them
+    again, about a tenth of a second over one run; frozen, they are skipped, and the run's own garbage is
+    collected as usual.
+    """
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        for module in modules:
+            importlib.import_module(module)
+    finally:
+        gc.freeze()
+        if enabled:
+            gc.enable()
+
+
 def run(arguments: argparse.Namespace) -> int:
     """Run the reproduction and write the report; print a summary (text) or results.json (json)."""
+    _import_frozen("robotol.paper.report", "robotol.paper.reproduce", "robotol.paper.results_json")
     from robotol.paper.report import paper_summary_text, write_paper_files
     from robotol.paper.reproduce import STUDY_FILES, reproduce_paper, study_path
     from robotol.paper.results_json import paper_results
@@ -56,6 +78,8 @@ def run(arguments: argparse.Namespace) -> int:
     # inputs it must not hold.
     inputs = [("the paper's study file", study_path(study)) for study in STUDY_FILES]
     check_output_directory(arguments.out, force=arguments.force, inputs=inputs)
+    # The report always has its figures: matplotlib is needed, but not for a refusal.
+    _import_frozen("matplotlib.figure", "matplotlib.backends.backend_agg")
     # The paper's studies are small (under 10^6 evaluations): without --workers they run in this process.
     with study_executor(arguments, 0) as executor:
         comparison = reproduce_paper(seed=arguments.seed, executor=executor)
