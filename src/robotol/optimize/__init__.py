@@ -12,27 +12,29 @@ optimize_tolerances, OptimizationSettings, OptimizationResult, MonteCarloConfirm
     The whole optimisation: allocation, Monte Carlo confirmation, Sobol and ANOVA cross-check.
 """
 
-from robotol.optimize.allocation import METHODS, Allocation, ParetoFront, allocate
-from robotol.optimize.costs import CostModel, ExponentialCost, FactorCost, GradeTable, ReciprocalCost
-from robotol.optimize.model import MeanSquareModel, Target
-from robotol.optimize.propagation import mean_square_model
-from robotol.optimize.run import MonteCarloConfirmation, OptimizationResult, OptimizationSettings, optimize_tolerances
+from robotol._lazy import lazy_attributes
 
-__all__ = [
-    "METHODS",
-    "Allocation",
-    "CostModel",
-    "ExponentialCost",
-    "FactorCost",
-    "GradeTable",
-    "MeanSquareModel",
-    "MonteCarloConfirmation",
-    "OptimizationResult",
-    "OptimizationSettings",
-    "ParetoFront",
-    "ReciprocalCost",
-    "Target",
-    "allocate",
-    "mean_square_model",
-    "optimize_tolerances",
-]
+# Names are resolved on first use: a study's [optimize] section needs only the cost and target classes, so a run
+# without it (and ``robotol paper``) does not import the allocation and the optimisation.
+_PUBLIC = {
+    "METHODS": "robotol.optimize.allocation",
+    "Allocation": "robotol.optimize.allocation",
+    "ParetoFront": "robotol.optimize.allocation",
+    "allocate": "robotol.optimize.allocation",
+    "CostModel": "robotol.optimize.costs",
+    "ExponentialCost": "robotol.optimize.costs",
+    "FactorCost": "robotol.optimize.costs",
+    "GradeTable": "robotol.optimize.costs",
+    "ReciprocalCost": "robotol.optimize.costs",
+    "MeanSquareModel": "robotol.optimize.model",
+    "Target": "robotol.optimize.model",
+    "mean_square_model": "robotol.optimize.propagation",
+    "MonteCarloConfirmation": "robotol.optimize.run",
+    "OptimizationResult": "robotol.optimize.run",
+    "OptimizationSettings": "robotol.optimize.run",
+    "optimize_tolerances": "robotol.optimize.run",
+}
+
+__all__ = sorted(_PUBLIC)
+
+__getattr__, __dir__ = lazy_attributes(globals(), _PUBLIC)
