@@ -45,12 +45,16 @@ def new_figure(**options: Any) -> MatplotlibFigure:
 
 
 def png_bytes(figure: MatplotlibFigure) -> bytes:
-    """Render a matplotlib figure to PNG bytes (no timestamp metadata, so equal figures give equal bytes)."""
+    """Render a matplotlib figure to PNG bytes (no timestamp metadata, so equal figures give equal bytes).
+
+    zlib level 3 instead of Pillow's default 6: the report's figures (flat colour, thin lines) encode in a
+    quarter less time for about 7 % more bytes.
+    """
     from matplotlib.backends.backend_agg import FigureCanvasAgg
 
     FigureCanvasAgg(figure)
     buffer = io.BytesIO()
-    figure.savefig(buffer, format="png", dpi=DPI, metadata={"Software": None})
+    figure.savefig(buffer, format="png", dpi=DPI, metadata={"Software": None}, pil_kwargs={"compress_level": 3})
     return buffer.getvalue()
 
 
