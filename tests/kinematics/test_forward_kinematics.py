@@ -150,3 +150,35 @@ def test_half_angle_cos_sin_matches_numpy_everywhere():
     assert np.all(np.isfinite(cosine)) and np.all(np.isfinite(sine))
     assert np.max(np.abs(cosine - np.cos(angles))) < 1e-15
     assert np.max(np.abs(sine - np.sin(angles))) < 1e-15
+
+
+@pytest.mark.parametrize("name", ["puma560", "panda"])
+def test_zero_frame_deviations_take_the_constant_frames_and_give_the_same_numbers(name, monkeypatch):
+    from robotol.kinematics import forward
+
+    robot = load_robot(name)
+    rng = np.random.default_rng(5)
+    joints = rng.uniform(-1.0, 1.0, size=(64, robot.n_joints))
+    flat = np.zeros((64, robot.parameter_count))
+    flat[:, : robot.dh.size] = rng.normal(0.0, 1e-3, size=(64, robot.dh.size))
+    table = flat[:, : robot.dh.size].reshape(64, robot.n_joints, -1)
+    # The per-sample frame path with explicit zero frames, as every flat deviation vector took it before.
+    explicit = forward._tool_columns(robot, joints, table, np.zeros((64, 2, 6)))
+    seen = []
+    original = forward.frame_transforms
+
+    def recording(robot, frames):
+        seen.append(frames)
+        return original(robot, frames)
+
+    monkeypatch.setattr(forward, "frame_transforms", recording)
+    pose = forward_kinematics(robot, joints, flat)
+    assert seen and all(frames is None for frames in seen)
+    np.testing.assert_array_equal(pose.position, explicit[3].T)
+    for column in range(3):
+        np.testing.assert_array_equal(pose.rotation[:, :, column], explicit[column].T)
+    # A nonzero frame deviation still applies.
+    flat[3, robot.dh.size + 2] = 1e-3
+    moved = forward_kinematics(robot, joints, flat)
+    assert not np.array_equal(moved.position[3], pose.position[3])
+    np.testing.assert_array_equal(np.delete(moved.position, 3, axis=0), np.delete(pose.position, 3, axis=0))

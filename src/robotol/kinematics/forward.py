@@ -147,8 +147,13 @@ def _check_deviations(robot: Robot, deviations) -> tuple[np.ndarray | None, np.n
     if array.ndim >= 1 and array.shape[-1] == count:
         batch = array.shape[:-1]
         table = array[..., : robot.dh.size].reshape(*batch, *rows)
-        frames = array[..., robot.dh.size :].reshape(*batch, len(FRAMES), len(FRAME_KINDS))
-        return table, frames
+        frame_part = array[..., robot.dh.size :]
+        if not frame_part.any():
+            # No base or tool deviation in the batch (every study without base.* or tool.* factors): the robot's
+            # constant frames, not a per-sample transform product that is the identity anyway (it took half of
+            # a Monte Carlo evaluation). Exact: applying an identity changes no nonzero number.
+            return table, None
+        return table, frame_part.reshape(*batch, len(FRAMES), len(FRAME_KINDS))
     raise KinematicsError(f"robot {robot.name!r}: deviations must have shape {expected}; got {array.shape}")
 
 
