@@ -25,6 +25,7 @@ example::
 from __future__ import annotations
 
 import argparse
+import os
 import time
 import warnings
 
@@ -84,39 +85,51 @@ def toolbox_construct(rtb, robot, joints, deviations) -> tuple[float, np.ndarray
     return time.perf_counter() - start, poses
 
 
-def time_fused(robot, joints, deviations, repeats: int) -> tuple[float, np.ndarray]:
-    """Best wall time of the fused numba kernel (compiled before timing) and its poses (m, 4, 4)."""
+def _fused_kernel():
+    """The fused numba kernel, compiled before it is timed."""
     import sys
     from pathlib import Path
 
     sys.path.insert(0, str(Path(__file__).resolve().parent))
     from fused_fk import fused_forward_kinematics
 
-    fused_forward_kinematics(robot, joints[:2], deviations[:2])  # compile
-    best = np.inf
-    for _ in range(repeats):
-        start = time.perf_counter()
-        rotation, position = fused_forward_kinematics(robot, joints, deviations)
-        best = min(best, time.perf_counter() - start)
-    poses = np.zeros((len(joints), 4, 4))
-    poses[:, :3, :3], poses[:, :3, 3], poses[:, 3, 3] = rotation, position, 1.0
-    return best, poses
+    return fused_forward_kinematics
 
 
-def compare_fused(robot, sizes, seed: int) -> None:
+def compare_fused(robot, sizes, seed: int, rounds: int) -> None:
+    """Both paths timed alternately, ``rounds`` times each, so that a machine busy with other work slows both
+    alike; the ratio of the best times and the median of the per-round ratios are printed."""
     import numba
 
+    fused_forward_kinematics = _fused_kernel()
+    joints, deviations = make_samples(robot, 2, seed)
+    fused_forward_kinematics(robot, joints, deviations)  # compile
     print(f"robotol numpy path vs a fused numba {numba.__version__} kernel of the same arithmetic (one core)")
-    print(f"{'samples':>9} {'robotol /s':>12} {'fused /s':>12} {'robotol / fused':>16} {'max |dT|':>9}")
+    print(f"timed alternately, {rounds} rounds each; load average {os.getloadavg()[0]:.2f} at the start")
+    header = f"{'samples':>9} {'robotol /s':>12} {'fused /s':>12} {'ratio of best':>14} {'median ratio':>13}"
+    print(header + f" {'max |dT|':>9}")
     for size in sizes:
         joints, deviations = make_samples(robot, size, seed)
-        repeats = 5 if size <= 100_000 else 3
-        ours_seconds, ours = time_robotol(robot, joints, deviations, repeats)
-        fused_seconds, fused = time_fused(robot, joints, deviations, repeats)
+        repeats = max(1, 200_000 // size)  # calls per timing: long enough for the clock at small sizes
+        ours_times, fused_times = [], []
+        for _ in range(rounds):
+            start = time.perf_counter()
+            for _ in range(repeats):
+                pose = forward_kinematics(robot, joints, deviations)
+            ours_times.append((time.perf_counter() - start) / repeats)
+            start = time.perf_counter()
+            for _ in range(repeats):
+                rotation, position = fused_forward_kinematics(robot, joints, deviations)
+            fused_times.append((time.perf_counter() - start) / repeats)
+        ours, fused = min(ours_times), min(fused_times)
+        ratios = [f / o for o, f in zip(ours_times, fused_times, strict=True)]
+        difference = max(float(np.abs(pose.rotation - rotation).max()), float(np.abs(pose.position - position).max()))
         print(
-            f"{size:>9} {size / ours_seconds:>12.4g} {size / fused_seconds:>12.4g} "
-            f"{fused_seconds / ours_seconds:>16.2f} {float(np.abs(ours - fused).max()):>9.1e}"
+            f"{size:>9} {size / ours:>12.4g} {size / fused:>12.4g} {fused / ours:>13.2f}x"
+            f" {float(np.median(ratios)):>12.2f}x {difference:>9.1e}"
         )
+    print("ratio = robotol's throughput over the fused kernel's (target at least 0.70x at every size)")
+    print(f"load average {os.getloadavg()[0]:.2f} at the end")
 
 
 def main() -> None:
@@ -125,11 +138,12 @@ def main() -> None:
     parser.add_argument("--construct-samples", type=int, default=1000)
     parser.add_argument("--toolbox-max-samples", type=int, default=None, help="cap the toolbox 'mutate' run")
     parser.add_argument("--seed", type=int, default=2024)
+    parser.add_argument("--rounds", type=int, default=7, help="alternate timings of each path per size")
     arguments = parser.parse_args()
 
     warnings.filterwarnings("ignore")
     robot = load_robot("puma560")
-    compare_fused(robot, arguments.sizes, arguments.seed)
+    compare_fused(robot, arguments.sizes, arguments.seed, arguments.rounds)
     try:
         import roboticstoolbox as rtb
     except ImportError:

@@ -349,11 +349,14 @@ def forward_kinematics(
 
 
 def _batch_slices(batch: tuple[int, ...], chunk_size: int) -> list:
-    """Slices along the first batch axis holding about ``chunk_size`` evaluations each."""
+    """Slices along the first batch axis holding at most about ``chunk_size`` evaluations each, of equal size
+    (10,000 evaluations as three chunks of 3,334, not 4,096, 4,096 and a small 1,808 that pays the same per-call
+    overhead for less work)."""
     if len(batch) == 0:
         return [()]
     per_row = int(np.prod(batch[1:], dtype=np.int64))
     rows = max(1, int(chunk_size) // max(per_row, 1))
+    rows = max(1, -(-batch[0] // max(1, -(-batch[0] // rows))))  # the same number of chunks, balanced
     return [slice(start, min(start + rows, batch[0])) for start in range(0, batch[0], rows)]
 
 
@@ -393,7 +396,7 @@ def _tool_columns(
         return _apply_transform(_urdf_chain_end(robot, flat_joints, flat_table, base), tool)
     if joints.shape[:-1] != batch:
         joints = np.broadcast_to(joints, (*batch, n))
-    return _chain_end(robot, *_parameter_rows(robot, joints, table), frames)
+    return _chain_end(robot, _parameter_rows(robot, joints, table), frames)
 
 
 def _leading_rows(values: np.ndarray, batch_ndim: int) -> np.ndarray:
@@ -402,30 +405,41 @@ def _leading_rows(values: np.ndarray, batch_ndim: int) -> np.ndarray:
     return moved.reshape(moved.shape[:1] + (1,) * (batch_ndim - (values.ndim - 1)) + moved.shape[1:])
 
 
-def _parameter_rows(robot: Robot, joints: np.ndarray, deviations: np.ndarray | None) -> tuple[np.ndarray, ...]:
-    """Effective ``theta, d, a, alpha``, each (n, m) contiguous (m: the flattened broadcast batch).
+_ROW_KINDS = (0, 3, 1, 2)
+"""The DH kinds (theta, alpha, d, a) in the order of :func:`_parameter_rows`' block: the two angles adjacent, so
+that one :func:`cos_sin` call takes both."""
 
-    The same sums as :func:`link_parameters`, ``(dh + joint) + deviation``, written straight into the layout the
-    chain loop reads, without the (m, n, 4) intermediate arrays.
+
+def _parameter_rows(robot: Robot, joints: np.ndarray, deviations: np.ndarray | None) -> np.ndarray:
+    """Effective ``theta, alpha, d, a`` as one block (4, n, m) (m: the flattened broadcast batch).
+
+    The same sums as :func:`link_parameters`, ``(dh + joint) + deviation`` (``dh + deviation`` where no joint
+    variable enters), each row written once straight into the layout the chain loop reads, without the (m, n, 4)
+    intermediate arrays.
     """
     n = robot.n_joints
     batch = joints.shape[:-1] if deviations is None else np.broadcast_shapes(joints.shape[:-1], deviations.shape[:-2])
     expand = (n,) + (1,) * len(batch)
     joint_rows = _leading_rows(joints, len(batch))
-    prismatic = robot.prismatic
+    joint_links = {0: ~robot.prismatic, 1: robot.prismatic}
     block = np.empty((4, n, *batch))  # one allocation for the four rows
-    for kind in range(4):
-        out = block[kind]
-        if kind == 0 and not prismatic.any():
-            np.add(robot.dh[:, kind].reshape(expand), joint_rows, out=out)
+    for row, kind in enumerate(_ROW_KINDS):
+        out = block[row]
+        nominal = robot.dh[:, kind].reshape(expand)
+        deviation = None if deviations is None else _leading_rows(deviations[..., kind], len(batch))
+        links = joint_links.get(kind)
+        if links is not None and links.all():
+            np.add(nominal, joint_rows, out=out)
+        elif deviation is not None and (links is None or not links.any()):
+            np.add(nominal, deviation, out=out)  # the nominal plus its deviation in one pass
+            continue
         else:
-            out[...] = robot.dh[:, kind].reshape(expand)
-            if kind in (0, 1):
-                for link in np.flatnonzero(prismatic if kind == 1 else ~prismatic):
-                    out[link] += joint_rows[link]
-        if deviations is not None:
-            out += _leading_rows(deviations[..., kind], len(batch))
-    return tuple(block[kind].reshape(n, -1) for kind in range(4))
+            out[...] = nominal
+            for link in np.flatnonzero(links) if links is not None else ():
+                out[link] += joint_rows[link]
+        if deviation is not None:
+            out += deviation
+    return block.reshape(4, n, -1)
 
 
 def cos_sin(angle: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -449,17 +463,19 @@ def cos_sin(angle: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return cosine, tangent
 
 
-def _chain_end(robot: Robot, theta, d, a, alpha, frames: np.ndarray | None) -> tuple[np.ndarray, ...]:
-    """The tool frame ``(c0, c1, c2, p)``, each (3, m), of a DH robot for parameter rows ``theta, d, a, alpha``
-    (n, m) and frame deviations (m, 2, 6) or None.
+def _chain_end(robot: Robot, rows: np.ndarray, frames: np.ndarray | None) -> tuple[np.ndarray, ...]:
+    """The tool frame ``(c0, c1, c2, p)``, each (3, m), of a DH robot for the parameter rows (4, n, m) of
+    :func:`_parameter_rows` and frame deviations (m, 2, 6) or None.
 
     The DH chain uses the same arithmetic as :func:`_link_step`, written in place on preallocated arrays (about
     20 % faster), because this is the hot loop of every Monte Carlo and Taguchi evaluation.
     """
     base, tool = frame_transforms(robot, frames)
-    n, m = theta.shape
-    cos_theta, sin_theta = cos_sin(theta)
-    cos_alpha, sin_alpha = cos_sin(alpha)
+    n, m = rows.shape[1:]
+    cosines, sines = cos_sin(rows[:2])  # theta and alpha in one call
+    cos_theta, cos_alpha = cosines
+    sin_theta, sin_alpha = sines
+    d, a = rows[2], rows[3]
     if base.ndim == 2:
         c0, c1, c2, p = (np.repeat(base[:3, column, None], m, axis=1) for column in range(4))
     else:
