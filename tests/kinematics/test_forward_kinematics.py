@@ -163,7 +163,7 @@ def test_zero_frame_deviations_take_the_constant_frames_and_give_the_same_number
     flat[:, : robot.dh.size] = rng.normal(0.0, 1e-3, size=(64, robot.dh.size))
     table = flat[:, : robot.dh.size].reshape(64, robot.n_joints, -1)
     # The per-sample frame path with explicit zero frames, as every flat deviation vector took it before.
-    explicit = forward._tool_columns(robot, joints, table, np.zeros((64, 2, 6)))
+    explicit = forward._tool_columns(robot, joints, table, np.zeros((64, 2, 6)), forward.Scratch())
     seen = []
     original = forward.frame_transforms
 
@@ -182,3 +182,45 @@ def test_zero_frame_deviations_take_the_constant_frames_and_give_the_same_number
     moved = forward_kinematics(robot, joints, flat)
     assert not np.array_equal(moved.position[3], pose.position[3])
     np.testing.assert_array_equal(np.delete(moved.position, 3, axis=0), np.delete(pose.position, 3, axis=0))
+
+
+def test_kinds_without_deviations_give_the_same_bits_as_varying_rows():
+    # A kind whose deviations are zero throughout a chunk is carried as constants (no rows, no cosines); the
+    # numbers are those of the varying rows it would otherwise be: one extra sample with every kind perturbed
+    # makes every kind vary and must not change the other samples' poses.
+    robot = load_robot("stanford")  # a prismatic joint too
+    rng = np.random.default_rng(11)
+    joints = rng.uniform(-1.0, 1.0, size=(40, robot.n_joints))
+    deviations = np.zeros((40, robot.n_joints, 4))
+    deviations[:, 1, 2] = rng.normal(0.0, 1e-3, size=40)  # a2 only
+    alone = forward_kinematics(robot, joints, deviations)
+    extra = rng.normal(0.0, 1e-3, size=(1, robot.n_joints, 4))
+    together = forward_kinematics(
+        robot, np.vstack([joints, joints[:1]]), np.concatenate([deviations, extra]), chunk_size=10_000
+    )
+    np.testing.assert_array_equal(together.position[:40], alone.position)
+    np.testing.assert_array_equal(together.rotation[:40], alone.rotation)
+
+
+def test_scratch_arrays_are_reused_from_chunk_to_chunk_with_the_same_numbers():
+    from robotol.kinematics.forward import Scratch, cos_sin, frame_columns
+
+    robot = load_robot("puma560")
+    rng = np.random.default_rng(2)
+    scratch = Scratch()
+    first = scratch.array("work", (3, 100))
+    assert np.shares_memory(first, scratch.array("work", (3, 50)))  # a smaller chunk: the same memory
+    assert scratch.array("work", (3, 200)).shape == (3, 200)  # a larger one grows the buffer
+    joints = rng.uniform(-1.0, 1.0, size=(300, 6))
+    deviations = rng.normal(0.0, 1e-3, size=(300, robot.parameter_count))
+    deviations[:, robot.dh.size :] = 0.0
+    fresh = [np.array(column) for column in frame_columns(robot, joints, deviations)]
+    shared = Scratch()
+    larger = frame_columns(robot, joints, deviations, shared)[3]
+    reused = frame_columns(robot, joints[:100], deviations[:100], shared)
+    assert np.shares_memory(larger, reused[3])  # the second chunk's result is in the first one's memory
+    for column, expected in zip(reused, fresh, strict=True):
+        np.testing.assert_array_equal(column, expected[:, :100])
+    angles = rng.uniform(-7.0, 7.0, size=(4, 33))
+    for with_scratch, without in zip(cos_sin(angles, Scratch()), cos_sin(angles), strict=True):
+        np.testing.assert_array_equal(with_scratch, without)

@@ -12,7 +12,7 @@ from robotol.evaluate.budget import KINEMATICS_CHUNK
 from robotol.evaluate.poses import NominalPoses
 from robotol.evaluate.responses import response_errors
 from robotol.kinematics import forward_kinematics
-from robotol.kinematics.forward import frame_columns
+from robotol.kinematics.forward import Scratch, frame_columns
 
 
 def pose_range(poses: NominalPoses, start: int, stop: int) -> NominalPoses:
@@ -43,6 +43,7 @@ def evaluate_deviations(
     pose_step = max(1, min(poses.count, KINEMATICS_CHUNK))
     rows = max(1, KINEMATICS_CHUNK // pose_step)
     position_only = response == "position"
+    scratch = Scratch()  # the chunks' work arrays, allocated once
     for first_pose in range(0, poses.count, pose_step):
         part = pose_range(poses, first_pose, min(first_pose + pose_step, poses.count))
         nominal = np.ascontiguousarray(part.position.T)[:, np.newaxis, :]  # (3, 1, P)
@@ -53,7 +54,7 @@ def evaluate_deviations(
             if position_only:
                 # Only the tool position is needed: no rotation matrices, and the distance on contiguous rows
                 # (the same sums, in the same order, as robotol.kinematics.position_error).
-                difference = frame_columns(robot, part.joints, batch)[3]
+                difference = frame_columns(robot, part.joints, batch, scratch)[3]
                 difference -= nominal
                 difference *= difference
                 np.add(difference[0], difference[1], out=target)

@@ -22,6 +22,28 @@ development machine 4096 ran 3.6x faster per pose than 65536), and it bounds the
 batch size."""
 
 
+class Scratch:
+    """Work arrays reused from one chunk of a batched evaluation to the next.
+
+    A chunk's temporaries are about 100 KiB each: allocated and freed per chunk, they cost page faults and
+    system calls whenever the C allocator returns freed memory to the system at once (dask.distributed starts
+    its workers with ``MALLOC_TRIM_THRESHOLD_=65536``, which made every Monte Carlo evaluation there a third
+    slower than in a process pool). One ``Scratch`` per batched call keeps one buffer per name, grown to the
+    largest chunk; what a chunk returns from it is valid until the next chunk asks for the same name.
+    """
+
+    def __init__(self) -> None:
+        self._buffers: dict[str, np.ndarray] = {}
+
+    def array(self, name: str, shape: tuple[int, ...]) -> np.ndarray:
+        """An uninitialised float array of ``shape``, the same memory on every call with ``name``."""
+        size = math.prod(shape)
+        buffer = self._buffers.get(name)
+        if buffer is None or buffer.size < size:
+            buffer = self._buffers[name] = np.empty(size)
+        return buffer[:size].reshape(shape)
+
+
 @dataclass(frozen=True, eq=False)
 class Pose:
     """End-effector poses.
@@ -333,12 +355,14 @@ def forward_kinematics(
         frames = np.broadcast_to(frames, (*batch, len(FRAMES), len(FRAME_KINDS)))
     rotation = np.empty((*batch, 3, 3))
     position = np.empty((*batch, 3))
+    scratch = Scratch()
     for part in _batch_slices(batch, chunk_size):
         columns = _tool_columns(
             robot,
             joints[part],
             None if table is None else table[part],
             None if frames is None else frames[part],
+            scratch,
         )
         # rotation[part] is a contiguous block, so these reshapes are views into the result.
         block_rotation = rotation[part].reshape(-1, 3, 3)
@@ -360,21 +384,25 @@ def _batch_slices(batch: tuple[int, ...], chunk_size: int) -> list:
     return [slice(start, min(start + rows, batch[0])) for start in range(0, batch[0], rows)]
 
 
-def frame_columns(robot: Robot, joints: np.ndarray, deviations: np.ndarray | None = None) -> tuple[np.ndarray, ...]:
+def frame_columns(
+    robot: Robot, joints: np.ndarray, deviations: np.ndarray | None = None, scratch: Scratch | None = None
+) -> tuple[np.ndarray, ...]:
     """The tool frame as its columns ``(c0, c1, c2, p)``, each (3, *batch): :func:`forward_kinematics` without
     the (…, 3, 3) and (…, 3) layout, for callers that need only some of it (a position error needs ``p``).
 
     ``joints`` (..., n), already valid, and ``deviations`` (..., n, k) or (..., N) as in
-    :func:`forward_kinematics`; the whole batch is evaluated at once (the caller bounds its size).
+    :func:`forward_kinematics`; the whole batch is evaluated at once (the caller bounds its size). With a
+    ``scratch`` (a caller evaluating chunk after chunk), the columns may live in its arrays: valid until the next
+    call with the same ``scratch``.
     """
     table, frames = _check_deviations(robot, deviations)
     batch = joints.shape[:-1] if table is None else np.broadcast_shapes(joints.shape[:-1], table.shape[:-2])
-    columns = _tool_columns(robot, joints, table, frames)
+    columns = _tool_columns(robot, joints, table, frames, Scratch() if scratch is None else scratch)
     return tuple(column.reshape(3, *batch) for column in columns)
 
 
 def _tool_columns(
-    robot: Robot, joints: np.ndarray, table: np.ndarray | None, frames: np.ndarray | None
+    robot: Robot, joints: np.ndarray, table: np.ndarray | None, frames: np.ndarray | None, scratch: Scratch
 ) -> tuple[np.ndarray, ...]:
     """The tool frame ``(c0, c1, c2, p)``, each (3, m) over the flattened broadcast batch of joints (..., n),
     table deviations (..., n, k) and frame deviations (..., 2, 6) (either None when not given).
@@ -396,7 +424,7 @@ def _tool_columns(
         return _apply_transform(_urdf_chain_end(robot, flat_joints, flat_table, base), tool)
     if joints.shape[:-1] != batch:
         joints = np.broadcast_to(joints, (*batch, n))
-    return _chain_end(robot, _parameter_rows(robot, joints, table), frames)
+    return _chain_end(robot, _link_terms(robot, joints, table, scratch), frames, scratch)
 
 
 def _leading_rows(values: np.ndarray, batch_ndim: int) -> np.ndarray:
@@ -406,24 +434,40 @@ def _leading_rows(values: np.ndarray, batch_ndim: int) -> np.ndarray:
 
 
 _ROW_KINDS = (0, 3, 1, 2)
-"""The DH kinds (theta, alpha, d, a) in the order of :func:`_parameter_rows`' block: the two angles adjacent, so
-that one :func:`cos_sin` call takes both."""
+"""The DH kinds (theta, alpha, d, a) in the order of :func:`_link_terms`' block: the two angles adjacent, so that
+one :func:`cos_sin` call takes both."""
 
 
-def _parameter_rows(robot: Robot, joints: np.ndarray, deviations: np.ndarray | None) -> np.ndarray:
-    """Effective ``theta, alpha, d, a`` as one block (4, n, m) (m: the flattened broadcast batch).
+def _link_terms(
+    robot: Robot, joints: np.ndarray, deviations: np.ndarray | None, scratch: Scratch
+) -> tuple[np.ndarray, ...]:
+    """``cos theta, sin theta, cos alpha, sin alpha, d, a`` per link for the chain loop: each (n, m) (m: the
+    flattened broadcast batch), or (n,) for a kind that is the same for every evaluation of the batch (no joint
+    variable enters it and its deviations are zero throughout, as for most kinds of a Monte Carlo study with a
+    few toleranced parameters: no rows to build and no cosines to take for them).
 
-    The same sums as :func:`link_parameters`, ``(dh + joint) + deviation`` (``dh + deviation`` where no joint
-    variable enters), each row written once straight into the layout the chain loop reads, without the (m, n, 4)
-    intermediate arrays.
+    The parameters are the same sums as :func:`link_parameters`, ``(dh + joint) + deviation`` (``dh +
+    deviation`` where no joint variable enters), each row written once straight into one block in the layout
+    the chain loop reads, without the (m, n, 4) intermediate arrays; the cosines and sines of the varying angle
+    rows come from one :func:`cos_sin` call.
     """
     n = robot.n_joints
     batch = joints.shape[:-1] if deviations is None else np.broadcast_shapes(joints.shape[:-1], deviations.shape[:-2])
     expand = (n,) + (1,) * len(batch)
     joint_rows = _leading_rows(joints, len(batch))
     joint_links = {0: ~robot.prismatic, 1: robot.prismatic}
-    block = np.empty((4, n, *batch))  # one allocation for the four rows
-    for row, kind in enumerate(_ROW_KINDS):
+    first = None if deviations is None else deviations[(0,) * (deviations.ndim - 2)]  # one evaluation's (n, 4)
+
+    def varies(kind: int) -> bool:
+        links = joint_links.get(kind)
+        if links is not None and links.any():
+            return True
+        return first is not None and bool(first[:, kind].any() or deviations[..., kind].any())
+
+    kinds = [kind for kind in _ROW_KINDS if varies(kind)]
+    block = scratch.array("rows", (len(kinds), n, *batch))  # one block for the varying rows
+    values = {}
+    for row, kind in zip(range(len(kinds)), kinds, strict=True):
         out = block[row]
         nominal = robot.dh[:, kind].reshape(expand)
         deviation = None if deviations is None else _leading_rows(deviations[..., kind], len(batch))
@@ -432,17 +476,32 @@ def _parameter_rows(robot: Robot, joints: np.ndarray, deviations: np.ndarray | N
             np.add(nominal, joint_rows, out=out)
         elif deviation is not None and (links is None or not links.any()):
             np.add(nominal, deviation, out=out)  # the nominal plus its deviation in one pass
-            continue
+            deviation = None
         else:
             out[...] = nominal
             for link in np.flatnonzero(links) if links is not None else ():
                 out[link] += joint_rows[link]
         if deviation is not None:
             out += deviation
-    return block.reshape(4, n, -1)
+        values[kind] = out.reshape(n, -1)
+    for kind in _ROW_KINDS:
+        if kind not in values:
+            # The nominal plus the zero deviation, exactly as the rows would hold it (0.0 turns -0.0 into 0.0).
+            values[kind] = robot.dh[:, kind] + 0.0 if deviations is not None else robot.dh[:, kind].copy()
+    angles = [kind for kind in kinds if kind in (0, 3)]
+    terms = {}
+    if angles:  # the varying angles are the leading rows of the block
+        cosines, sines = cos_sin(block[: len(angles)].reshape(len(angles), n, -1), scratch)
+        for position, kind in enumerate(angles):
+            terms[kind] = cosines[position], sines[position]
+    for kind in (0, 3):
+        if kind not in terms:
+            # cos_sin gives the same bits for a value wherever it sits in an array (checked by a test).
+            terms[kind] = cos_sin(values[kind])
+    return (*terms[0], *terms[3], values[1], values[2])
 
 
-def cos_sin(angle: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def cos_sin(angle: np.ndarray, scratch: Scratch | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Cosine and sine through the half-angle tangent, both within 3e-16 of ``np.cos`` / ``np.sin``.
 
     numpy's float64 ``tan`` is vectorised where ``sin`` and ``cos`` are not (on the development machine 1.5 ns
@@ -451,10 +510,16 @@ def cos_sin(angle: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     in place on three arrays: a kinematics chunk's temporaries are large enough that allocating each costs as
     much as the arithmetic.
     """
-    tangent = np.multiply(angle, 0.5)
+    if scratch is None:
+        tangent = np.multiply(angle, 0.5)
+        squared = np.multiply(tangent, tangent)
+    else:  # the same arithmetic into reused arrays
+        shape = np.shape(angle)
+        tangent = np.multiply(angle, 0.5, out=scratch.array("tangent", shape))
+        squared = scratch.array("squared", shape)
     np.tan(tangent, out=tangent)
-    squared = np.multiply(tangent, tangent)
-    inverse = np.add(squared, 1.0)
+    np.multiply(tangent, tangent, out=squared)
+    inverse = np.add(squared, 1.0) if scratch is None else np.add(squared, 1.0, out=scratch.array("inverse", shape))
     np.divide(1.0, inverse, out=inverse)
     cosine = np.subtract(1.0, squared, out=squared)
     cosine *= inverse
@@ -463,52 +528,51 @@ def cos_sin(angle: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return cosine, tangent
 
 
-def _chain_end(robot: Robot, rows: np.ndarray, frames: np.ndarray | None) -> tuple[np.ndarray, ...]:
-    """The tool frame ``(c0, c1, c2, p)``, each (3, m), of a DH robot for the parameter rows (4, n, m) of
-    :func:`_parameter_rows` and frame deviations (m, 2, 6) or None.
+def _chain_end(
+    robot: Robot, terms: tuple[np.ndarray, ...], frames: np.ndarray | None, scratch: Scratch
+) -> tuple[np.ndarray, ...]:
+    """The tool frame ``(c0, c1, c2, p)``, each (3, m), of a DH robot for the link terms of :func:`_link_terms`
+    and frame deviations (m, 2, 6) or None.
 
     The DH chain uses the same arithmetic as :func:`_link_step`, written in place on preallocated arrays (about
     20 % faster), because this is the hot loop of every Monte Carlo and Taguchi evaluation.
     """
     base, tool = frame_transforms(robot, frames)
-    n, m = rows.shape[1:]
-    cosines, sines = cos_sin(rows[:2])  # theta and alpha in one call
-    cos_theta, cos_alpha = cosines
-    sin_theta, sin_alpha = sines
-    d, a = rows[2], rows[3]
-    if base.ndim == 2:
-        c0, c1, c2, p = (np.repeat(base[:3, column, None], m, axis=1) for column in range(4))
-    else:
-        c0, c1, c2, p = (np.ascontiguousarray(base[:, :3, column].T) for column in range(4))
-    x, y, scratch = np.empty((3, m)), np.empty((3, m)), np.empty((3, m))
+    cos_theta, sin_theta, cos_alpha, sin_alpha, d, a = terms
+    n = robot.n_joints
+    m = max((term.shape[1] for term in terms if term.ndim == 2), default=1)
+    c0, c1, c2, p = (scratch.array(name, (3, m)) for name in ("c0", "c1", "c2", "p"))
+    for column, target in enumerate((c0, c1, c2, p)):
+        target[...] = base[:3, column, None] if base.ndim == 2 else base[:, :3, column].T
+    x, y, work = (scratch.array(name, (3, m)) for name in ("x", "y", "work"))
     standard = robot.convention == "standard"
     for link in range(n):
         ct, st, ca, sa = cos_theta[link], sin_theta[link], cos_alpha[link], sin_alpha[link]
         if standard:
             # Rz(theta): x, y from c0, c1; Tz(d) Tx(a): p; Rx(alpha): y, z.
             np.multiply(c0, ct, out=x)
-            x += np.multiply(c1, st, out=scratch)
+            x += np.multiply(c1, st, out=work)
             np.multiply(c1, ct, out=y)
-            y -= np.multiply(c0, st, out=scratch)
-            p += np.multiply(c2, d[link], out=scratch)
-            p += np.multiply(x, a[link], out=scratch)
+            y -= np.multiply(c0, st, out=work)
+            p += np.multiply(c2, d[link], out=work)
+            p += np.multiply(x, a[link], out=work)
             np.multiply(y, ca, out=c1)
-            c1 += np.multiply(c2, sa, out=scratch)
+            c1 += np.multiply(c2, sa, out=work)
             c2 *= ca
-            c2 -= np.multiply(y, sa, out=scratch)
+            c2 -= np.multiply(y, sa, out=work)
             c0, x = x, c0
         else:
             # Rx(alpha): y, z from c1, c2; Tx(a): p; Rz(theta): x, y; Tz(d): p.
             np.multiply(c1, ca, out=y)
-            y += np.multiply(c2, sa, out=scratch)
+            y += np.multiply(c2, sa, out=work)
             c2 *= ca
-            c2 -= np.multiply(c1, sa, out=scratch)
-            p += np.multiply(c0, a[link], out=scratch)
+            c2 -= np.multiply(c1, sa, out=work)
+            p += np.multiply(c0, a[link], out=work)
             np.multiply(c0, ct, out=x)
-            x += np.multiply(y, st, out=scratch)
+            x += np.multiply(y, st, out=work)
             np.multiply(y, ct, out=c1)
-            c1 -= np.multiply(c0, st, out=scratch)
-            p += np.multiply(c2, d[link], out=scratch)
+            c1 -= np.multiply(c0, st, out=work)
+            p += np.multiply(c2, d[link], out=work)
             c0, x = x, c0
     if tool.ndim == 2 and np.array_equal(tool, np.eye(4)):
         return c0, c1, c2, p
