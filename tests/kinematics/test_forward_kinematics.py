@@ -224,3 +224,11 @@ def test_scratch_arrays_are_reused_from_chunk_to_chunk_with_the_same_numbers():
     angles = rng.uniform(-7.0, 7.0, size=(4, 33))
     for with_scratch, without in zip(cos_sin(angles, Scratch()), cos_sin(angles), strict=True):
         np.testing.assert_array_equal(with_scratch, without)
+
+
+def test_an_empty_batch_gives_empty_frame_columns():
+    from robotol.kinematics.forward import frame_columns
+
+    robot = load_robot("puma560")
+    columns = frame_columns(robot, np.zeros((0, 6)), np.zeros((0, robot.parameter_count)))
+    assert [column.shape for column in columns] == [(3, 0)] * 4

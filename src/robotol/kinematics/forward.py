@@ -456,7 +456,7 @@ def _link_terms(
     expand = (n,) + (1,) * len(batch)
     joint_rows = _leading_rows(joints, len(batch))
     joint_links = {0: ~robot.prismatic, 1: robot.prismatic}
-    first = None if deviations is None else deviations[(0,) * (deviations.ndim - 2)]  # one evaluation's (n, 4)
+    first = None if deviations is None or deviations.size == 0 else deviations[(0,) * (deviations.ndim - 2)]
 
     def varies(kind: int) -> bool:
         links = joint_links.get(kind)
