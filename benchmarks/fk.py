@@ -98,14 +98,16 @@ def _fused_kernel():
 
 def compare_fused(robot, sizes, seed: int, rounds: int) -> None:
     """Both paths timed alternately, ``rounds`` times each, so that a machine busy with other work slows both
-    alike; the ratio of the best times and the median of the per-round ratios are printed."""
+    alike; the ratio of the best times and the median of the per-round ratios are printed. Both are one thread,
+    timed in this process's CPU time (``time.process_time``): on a quiet machine the wall time, on a busy one
+    without the time the process waited for a core."""
     import numba
 
     fused_forward_kinematics = _fused_kernel()
     joints, deviations = make_samples(robot, 2, seed)
     fused_forward_kinematics(robot, joints, deviations)  # compile
     print(f"robotol numpy path vs a fused numba {numba.__version__} kernel of the same arithmetic (one core)")
-    print(f"timed alternately, {rounds} rounds each; load average {os.getloadavg()[0]:.2f} at the start")
+    print(f"timed alternately in CPU time, {rounds} rounds each; load average {os.getloadavg()[0]:.2f} at the start")
     header = f"{'samples':>9} {'robotol /s':>12} {'fused /s':>12} {'ratio of best':>14} {'median ratio':>13}"
     print(header + f" {'max |dT|':>9}")
     for size in sizes:
@@ -113,14 +115,14 @@ def compare_fused(robot, sizes, seed: int, rounds: int) -> None:
         repeats = max(1, 200_000 // size)  # calls per timing: long enough for the clock at small sizes
         ours_times, fused_times = [], []
         for _ in range(rounds):
-            start = time.perf_counter()
+            start = time.process_time()
             for _ in range(repeats):
                 pose = forward_kinematics(robot, joints, deviations)
-            ours_times.append((time.perf_counter() - start) / repeats)
-            start = time.perf_counter()
+            ours_times.append((time.process_time() - start) / repeats)
+            start = time.process_time()
             for _ in range(repeats):
                 rotation, position = fused_forward_kinematics(robot, joints, deviations)
-            fused_times.append((time.perf_counter() - start) / repeats)
+            fused_times.append((time.process_time() - start) / repeats)
         ours, fused = min(ours_times), min(fused_times)
         ratios = [f / o for o, f in zip(ours_times, fused_times, strict=True)]
         difference = max(float(np.abs(pose.rotation - rotation).max()), float(np.abs(pose.position - position).max()))
