@@ -69,8 +69,8 @@ def test_checked_choice_lists_the_valid_choices() -> None:
 
 def test_the_study_schema_and_the_python_api_take_the_same_vocabulary() -> None:
     from robotol.evaluate.distributions import check_distribution
-    from robotol.study.optimize_section import OptimizeSection
-    from robotol.study.schema import AnalysisSection, MonteCarloSection, ResponsesSection
+    from robotol.study.config.optimize_section import OptimizeSection
+    from robotol.study.config.schema import AnalysisSection, MonteCarloSection, ResponsesSection
 
     assert MonteCarloSection.model_fields["distribution"].annotation is options.Distribution
     assert ResponsesSection.model_fields["orientation_metric"].annotation is options.OrientationMetric

@@ -17,7 +17,7 @@ from robotol.evaluate import analytic_estimate, joint_poses, montecarlo_estimate
 from robotol.kinematics import load_robot  # noqa: E402
 from robotol.study import run_study, study_from_text  # noqa: E402
 from robotol.study.iso9283 import run_iso9283  # noqa: E402
-from robotol.study.optimize_section import optimize_study  # noqa: E402
+from robotol.study.optimization import optimize_study  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 # The study and yield-target samples of the stages' own tests, shared rather than copied.

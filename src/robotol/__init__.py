@@ -27,7 +27,7 @@ _PUBLIC = {
     "save_results": "robotol.study",
     "load_results": "robotol.study",
     "write_study_report": "robotol.report",
-    "optimize_study": "robotol.study.optimize_section",
+    "optimize_study": "robotol.study.optimization",
     # robots and kinematics
     "Robot": "robotol.kinematics",
     "load_robot": "robotol.kinematics",

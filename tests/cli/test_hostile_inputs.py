@@ -594,7 +594,7 @@ def test_study_api_bad_config_raises_robotol_error(tmp_path):
 
 @pytest.mark.parametrize("bad", [None, 5, b"study.toml"])
 def test_optimize_study_api_refuses_other_types(bad):
-    from robotol.study.optimize_section import optimize_study
+    from robotol.study.optimization import optimize_study
 
     with pytest.raises(RobotolError, match="optimize_study takes a study file path or a StudyFile"):
         optimize_study(bad)

@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pytest
 
-from robotol.study.optimize_section import optimize_study
+from robotol.study.optimization import optimize_study
 
 ROOT = Path(__file__).resolve().parents[2]
 

@@ -6,7 +6,7 @@ import numpy as np
 from matplotlib.figure import Figure as MatplotlibFigure
 
 from robotol.report.pareto import pareto_figure, plot_pareto
-from robotol.study.optimize_section import optimize_study
+from robotol.study.optimization import optimize_study
 
 EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "two_link_optimize.toml"
 

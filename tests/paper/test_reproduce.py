@@ -13,7 +13,7 @@ from robotol.paper import anomalies, printed
 from robotol.paper.comparison import CaseTableComparison
 from robotol.paper.reproduce import _case_table, _resolve, reproduce_paper, study_path
 from robotol.study import load_study, run_study
-from robotol.study.schema import StudyConfig
+from robotol.study.config.schema import StudyConfig
 
 
 @pytest.fixture(scope="module")

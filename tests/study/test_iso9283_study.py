@@ -10,8 +10,8 @@ import pytest
 from robotol.errors import StudyFileError
 from robotol.report.iso9283_report import iso9283_json_data, iso9283_sentence
 from robotol.study import load_study, study_from_text
+from robotol.study.config.iso9283_section import limit_in_robot_unit
 from robotol.study.iso9283 import run_iso9283
-from robotol.study.iso9283_section import limit_in_robot_unit
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 PUMA = EXAMPLES / "puma560_iso9283.toml"

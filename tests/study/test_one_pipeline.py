@@ -14,7 +14,7 @@ import robotol.study.resolve as resolve
 from robotol.analysis.sensitivity import anova_importance
 from robotol.cli import main
 from robotol.study import load_results, result_to_json_data, run_study, save_results
-from robotol.study.optimize_section import optimize_study
+from robotol.study.optimization import optimize_study
 
 EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "two_link_optimize.toml"
 

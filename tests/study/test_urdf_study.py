@@ -12,7 +12,7 @@ from robotol.evaluate import analytic_estimate, joint_poses, montecarlo_estimate
 from robotol.kinematics import forward_kinematics, load_robot, load_urdf
 from robotol.kinematics.robot import parameter_is_angle
 from robotol.study import load_study
-from robotol.study.optimize_section import optimize_study
+from robotol.study.optimization import optimize_study
 
 DATA = Path(__file__).parents[1] / "data" / "urdf"
 UR5 = DATA / "ur5_robot.urdf"

@@ -17,7 +17,7 @@ from pathlib import Path
 from robotol.atomic import check_output_directory
 from robotol.cli._output import add_format_option, print_json
 from robotol.cli.run import study_inputs
-from robotol.study.reading import read_study_bytes
+from robotol.study.config.reading import read_study_bytes
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:

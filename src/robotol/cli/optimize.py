@@ -50,7 +50,7 @@ def _run(arguments: argparse.Namespace) -> int:
         unconverged_message,
     )
     from robotol.study import load_study, planned_evaluations, read_study
-    from robotol.study.optimize_section import optimize_study
+    from robotol.study.optimization import optimize_study
 
     # Resolved once: the worker-pool sizing and the run share it.
     resolved = load_study(read_study(arguments.study))

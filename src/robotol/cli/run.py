@@ -11,7 +11,7 @@ from robotol.atomic import InputFile, check_output_directory
 from robotol.cli._arguments import seed
 from robotol.cli._engine import add_engine_options, study_executor
 from robotol.cli._output import add_format_option, print_json
-from robotol.study.reading import read_study_bytes
+from robotol.study.config.reading import read_study_bytes
 
 if TYPE_CHECKING:
     from robotol.study import StudyFile

@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING
 
 from robotol.cli._engine import add_engine_options, chosen_workers
 from robotol.cli._output import add_format_option, print_json
-from robotol.study.reading import read_study_bytes
+from robotol.study.config.reading import read_study_bytes
 
 if TYPE_CHECKING:
     from robotol.study.planning import RunPlan

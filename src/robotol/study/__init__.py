@@ -26,12 +26,12 @@ from __future__ import annotations
 from robotol._lazy import lazy_attributes
 
 # Names are resolved on first use (as in ``robotol``): ``robotol validate`` and ``robotol run`` can refuse a
-# missing study file through ``robotol.study.reading`` before pydantic, numpy and the stages are imported.
+# missing study file through ``robotol.study.config.reading`` before pydantic, numpy and the stages are imported.
 _PUBLIC = {
-    "StudyFile": "robotol.study.loader",
-    "read_study": "robotol.study.loader",
-    "study_from_config": "robotol.study.loader",
-    "study_from_text": "robotol.study.loader",
+    "StudyFile": "robotol.study.config.loader",
+    "read_study": "robotol.study.config.loader",
+    "study_from_config": "robotol.study.config.loader",
+    "study_from_text": "robotol.study.config.loader",
     "MeasuredAnalysis": "robotol.study.measured",
     "analyze_measurements": "robotol.study.measured",
     "load_study": "robotol.study.pipeline",
@@ -49,8 +49,8 @@ _PUBLIC = {
     "result_from_json_data": "robotol.study.codec",
     "result_to_json_data": "robotol.study.codec",
     "save_results": "robotol.study.codec",
-    "SCHEMA_VERSION": "robotol.study.schema",
-    "StudyConfig": "robotol.study.schema",
+    "SCHEMA_VERSION": "robotol.study.config.schema",
+    "StudyConfig": "robotol.study.config.schema",
 }
 
 __all__ = sorted(_PUBLIC)

@@ -38,8 +38,8 @@ from robotol.atomic import write_text_atomic
 from robotol.errors import RobotolError, StudyFileError
 from robotol.evaluate.montecarlo import BLOCK_SAMPLES
 from robotol.strict_json import json_float, json_floats, json_key, json_text, json_value
+from robotol.study.config.schema import StudyConfig
 from robotol.study.result import StudyResult
-from robotol.study.schema import StudyConfig
 from robotol.study.spec_result import PoseYield, SpecCase, SpecResponse, SpecResult
 
 RESULT_FORMAT = "robotol-study-result/1"

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
-    from robotol.study.schema import StudyConfig
+    from robotol.study.config.schema import StudyConfig
 
 DEFAULT_DISTRIBUTION = "normal"
 DEFAULT_K = 1.0

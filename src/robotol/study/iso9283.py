@@ -29,18 +29,18 @@ from robotol.evaluate.iso9283 import (
 )
 from robotol.evaluate.poses import joint_poses
 from robotol.kinematics import Robot
-from robotol.study.distribution import deviation_distribution
-from robotol.study.iso9283_section import (
+from robotol.study.config.iso9283_section import (
     Iso9283Section,
     iso9283_levels,
     iso9283_noise,
     iso9283_section,
     limit_in_robot_unit,
 )
-from robotol.study.loader import StudyFile
+from robotol.study.config.loader import StudyFile
+from robotol.study.config.schema import StudyConfig
+from robotol.study.distribution import deviation_distribution
 from robotol.study.pipeline import load_study
 from robotol.study.resolve import ResolvedStudy, rpy_rotation
-from robotol.study.schema import StudyConfig
 
 
 @dataclass(frozen=True, eq=False)

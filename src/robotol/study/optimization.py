@@ -9,22 +9,25 @@ The deviations are the study's first-order ones (:func:`robotol.study.distributi
 
 Public names: ``OptimizationProblem``, ``optimization_problem(resolved)``, ``optimize_evaluations(resolved)``,
 ``taguchi_importance(resolved, problem, estimates, analyses, estimate_taguchi)``,
-``run_optimization(resolved, problem, anova_importance, ...)``.
+``run_optimization(resolved, problem, anova_importance, ...)``; ``optimize_study(study)``: a study run through
+:func:`robotol.study.run_study` (the one pipeline), viewed as its ``StudyResult.optimization``.
 """
 
 from __future__ import annotations
 
 import concurrent.futures
+import os
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
 
+from robotol.errors import StudyFileError
 from robotol.optimize.costs import FactorCost
 from robotol.optimize.model import Target
+from robotol.study.config.optimize_section import OptimizeSection
 from robotol.study.distribution import first_order_distribution
-from robotol.study.optimize_section import OptimizeSection
 from robotol.study.resolve import ResolvedStudy
 from robotol.study.result import SNEstimate, StudyAnalysis
 
@@ -225,3 +228,44 @@ def taguchi_importance(
     if estimate is None:
         estimate = estimate_taguchi(section.response)
     return anova_importance(anova(resolved.inner.levels, estimate.aggregate(section.aggregate), names), names)
+
+
+def optimize_study(study, *, progress=None, executor=None) -> OptimizationResult:
+    """Run a study that has an ``[optimize]`` section and return its optimisation.
+
+    A view of :func:`robotol.study.run_study`: the whole study runs once (its estimators and analyses, whose
+    Taguchi ANOVA the Sobol cross-check reuses) and this returns ``StudyResult.optimization``; call ``run_study``
+    to keep the rest.
+
+    Parameters
+    ----------
+    study : str, PathLike, StudyFile or ResolvedStudy
+        A study file path, or a study already read (:func:`robotol.study.config.loader.read_study`) or resolved
+        (:func:`robotol.study.load_study`).
+    progress : callable, optional
+        ``progress(done, total)`` of the run, in kinematics evaluations.
+    executor : concurrent.futures.Executor, optional
+        Where the kinematics tasks run (a process pool, a dask client's executor); the results do not depend on it.
+
+    Raises
+    ------
+    StudyFileError
+        A study without an ``[optimize]`` section, or one inconsistent with the rest of the study.
+    """
+    # Imported here: the pipeline imports this module, so a module-level import would be circular.
+    from robotol.study.config.loader import StudyFile, read_study
+    from robotol.study.pipeline import run_study
+
+    if not isinstance(study, str | os.PathLike | StudyFile | ResolvedStudy):
+        raise StudyFileError(
+            f"optimize_study takes a study file path or a StudyFile (or a ResolvedStudy); got {type(study).__name__}"
+        )
+    if isinstance(study, str | os.PathLike):
+        study = read_study(study)
+    loaded = study.study if isinstance(study, ResolvedStudy) else study
+    if loaded.config.optimize is None:
+        raise StudyFileError(f"{loaded.origin}: has no [optimize] section; add one to optimise tolerances")
+    optimization = run_study(study, progress=progress, executor=executor).optimization
+    if optimization is None:  # run_study runs every [optimize] section: a broken invariant, not bad input
+        raise RuntimeError(f"{loaded.origin}: run_study returned no optimisation for an [optimize] section")
+    return optimization

@@ -27,8 +27,9 @@ from robotol.evaluate.distributions import second_moment
 from robotol.evaluate.montecarlo import montecarlo_estimate
 from robotol.evaluate.population import PopulationStatistics
 from robotol.evaluate.taguchi import taguchi_estimate
+from robotol.study.config.loader import StudyFile, read_study, study_from_config
+from robotol.study.config.schema import StudyConfig
 from robotol.study.distribution import deviation_distribution, first_order_distribution
-from robotol.study.loader import StudyFile, read_study, study_from_config
 from robotol.study.optimization import (
     optimization_problem,
     optimize_evaluations,
@@ -46,7 +47,6 @@ from robotol.study.result import (
     StudyResult,
     aggregate_sn,
 )
-from robotol.study.schema import StudyConfig
 from robotol.study.spec_result import SpecResult, spec_response
 from robotol.study.workspace import workspace_summary
 

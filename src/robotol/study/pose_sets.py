@@ -27,9 +27,9 @@ from robotol.design.pose_sets import (
 from robotol.errors import RobotolError
 from robotol.kinematics import Robot
 from robotol.kinematics.metrics import rotation_from_rpy
-from robotol.study.loader import StudyFile
-from robotol.study.problems import format_value
-from robotol.study.schema import MAX_POSE_SET_POINTS, PoseSetSection
+from robotol.study.config.loader import StudyFile
+from robotol.study.config.problems import format_value
+from robotol.study.config.schema import MAX_POSE_SET_POINTS, PoseSetSection
 
 MAX_STUDY_POSES = MAX_POSE_SET_POINTS
 """Most poses of a study, hand-written and generated together."""

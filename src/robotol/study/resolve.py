@@ -32,13 +32,13 @@ from robotol.evaluate.poses import NominalPoses, joint_poses
 from robotol.kinematics import Robot, load_robot, load_urdf, robot_from_mapping
 from robotol.kinematics.inverse import inverse_kinematics, length_scale
 from robotol.kinematics.metrics import rotation_from_rpy, rpy_angles
-from robotol.study.checks import AUTO, FULL_FACTORIAL, RESPONSES_OF_MEASURE, factor_names, parameter_kind
-from robotol.study.iso9283_section import check_iso9283
-from robotol.study.loader import StudyFile
+from robotol.study.config.checks import AUTO, FULL_FACTORIAL, RESPONSES_OF_MEASURE, factor_names, parameter_kind
+from robotol.study.config.iso9283_section import check_iso9283
+from robotol.study.config.loader import StudyFile
+from robotol.study.config.problems import format_value
+from robotol.study.config.schema import AnalysisSection
 from robotol.study.pose_sets import ResolvedPoseSet, resolve_pose_sets
-from robotol.study.problems import format_value
 from robotol.study.rpy_check import rpy_inflation_of_poses
-from robotol.study.schema import AnalysisSection
 from robotol.study.spec import ResponseLimit, resolve_spec
 
 MIN_RELATIVE_TOLERANCE = 1e-12

@@ -25,7 +25,7 @@ from robotol.display import Displayed, frame_from_columns, freeze_arrays
 from robotol.errors import RobotolError
 from robotol.evaluate.aggregate import aggregate_sn as aggregate_sn
 from robotol.options import RESPONSES
-from robotol.study.schema import StudyConfig
+from robotol.study.config.schema import StudyConfig
 from robotol.study.spec_result import SpecResult
 from robotol.study.workspace import WorkspaceSummary
 

@@ -17,8 +17,8 @@ import numpy as np
 
 from robotol.evaluate.poses import NominalPoses
 from robotol.options import LENGTH_UNITS, METRES_PER_UNIT, RESPONSES
-from robotol.study.loader import StudyFile
-from robotol.study.problems import format_value
+from robotol.study.config.loader import StudyFile
+from robotol.study.config.problems import format_value
 
 
 def length_conversion(from_unit: str, to_unit: str) -> float:

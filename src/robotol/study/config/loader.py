@@ -21,10 +21,10 @@ from pydantic import BaseModel, ValidationError
 
 from robotol.errors import StudyFileError
 from robotol.locate import line_of
-from robotol.study.checks import check_config
-from robotol.study.problems import StudyProblem, format_value, located_error
-from robotol.study.reading import read_study_bytes
-from robotol.study.schema import StudyConfig
+from robotol.study.config.checks import check_config
+from robotol.study.config.problems import StudyProblem, format_value, located_error
+from robotol.study.config.reading import read_study_bytes
+from robotol.study.config.schema import StudyConfig
 from robotol.toml_text import parse_toml
 
 _TOML_LINE = re.compile(r"\(at line (\d+), column (\d+)\)")

@@ -1,7 +1,7 @@
 """The study file schema (``schema_version = 1``): pydantic models of every section, validated once at load.
 
 The models check each value on its own (types, ranges, allowed names, unknown keys); checks that relate several
-values (factor names, interactions, the robot's joint count) are in :mod:`robotol.study.checks` and
+values (factor names, interactions, the robot's joint count) are in :mod:`robotol.study.config.checks` and
 :mod:`robotol.study.resolve`. ``docs/study-files.md`` documents the schema with a complete example.
 
 Units are explicit in the keys: ``*_deg`` keys are degrees; ``tolerances`` and ``position`` are in the robot's
@@ -34,9 +34,9 @@ from robotol.options import (
     PoseAggregate,
     PoseSetMethod,
 )
-from robotol.study.iso9283_section import Iso9283Section
-from robotol.study.optimize_section import OptimizeSection
-from robotol.study.spec_section import SpecSection
+from robotol.study.config.iso9283_section import Iso9283Section
+from robotol.study.config.optimize_section import OptimizeSection
+from robotol.study.config.spec_section import SpecSection
 
 SCHEMA_VERSION = 1
 ESTIMATOR_NAMES = ESTIMATORS
@@ -179,7 +179,7 @@ class RunSection(_Section):
 
 class FactorSection(_Section):
     """``[[factors]]``: one toleranced parameter and its candidate tolerances, tightest first (level 1 is the
-    tightest, the last level the loosest; a wrong order is an error, see :mod:`robotol.study.checks`).
+    tightest, the last level the loosest; a wrong order is an error, see :mod:`robotol.study.config.checks`).
 
     Angles (``theta<i>``, ``alpha<i>``, names ending in ``_deg``) take ``tolerances_deg``; lengths (``d<i>``,
     ``a<i>``, ``<joint>.x``, ``base.z``, a prismatic ``<joint>.offset``) take ``tolerances`` in the robot's length

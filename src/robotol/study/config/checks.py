@@ -1,6 +1,6 @@
 """Cross-field checks of a study that need no robot: choices that exclude each other, names that must exist.
 
-Each check raises :class:`robotol.study.problems.StudyProblem` at the key path of the offending value; checks
+Each check raises :class:`robotol.study.config.problems.StudyProblem` at the key path of the offending value; checks
 that need the robot or the arrays are in :mod:`robotol.study.resolve`.
 
 Public names: ``check_config``, ``factor_names``, ``parameter_kind``, ``FULL_FACTORIAL``, ``AUTO``,
@@ -14,8 +14,8 @@ from itertools import pairwise
 
 from robotol.analysis.terms import interaction_readings
 from robotol.kinematics.robot import parameter_is_angle
-from robotol.study.problems import StudyProblem, format_value
-from robotol.study.schema import RESPONSE_NAMES, StudyConfig
+from robotol.study.config.problems import StudyProblem, format_value
+from robotol.study.config.schema import RESPONSE_NAMES, StudyConfig
 
 FULL_FACTORIAL = "full-factorial"
 RESPONSES_OF_MEASURE = {"position": ("position",), "orientation": ("orientation",), "both": RESPONSE_NAMES}

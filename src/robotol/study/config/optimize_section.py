@@ -39,20 +39,16 @@ No user string is ever evaluated: a cost model is one of three named forms with 
 Checks against the rest of the study (every factor has exactly one cost, the unit of ``max_rms_error``) need the
 robot and the factors and happen in ``to_factor_costs`` and the optimisation problem built from it.
 
-``optimize_study(study)`` runs a study file with the section (through :func:`robotol.study.run_study`, the one
-pipeline) and returns the typed :class:`robotol.optimize.run.OptimizationResult`, ``StudyResult.optimization``; it
-raises ``StudyFileError`` for a study without one. The problem the section poses is built by
-:mod:`robotol.study.optimization`.
+The problem the section poses is built, and solved, by :mod:`robotol.study.optimization`.
 
 Public names: ``OptimizeSection``, ``TargetSection``, ``ReciprocalCostEntry``, ``ExponentialCostEntry``,
-``TableCostEntry``, ``CostEntry``, ``ConfirmationSection``, ``SobolSection``, ``optimize_study``.
+``TableCostEntry``, ``CostEntry``, ``ConfirmationSection``, ``SobolSection``.
 """
 
 from __future__ import annotations
 
 import itertools
 import math
-import os
 from collections.abc import Mapping, Sequence
 from typing import TYPE_CHECKING, Annotated, Literal
 
@@ -64,7 +60,6 @@ from robotol.options import AllocationMethod, Response, TargetAggregate, YieldRe
 
 if TYPE_CHECKING:
     from robotol.design.factors import ToleranceFactor
-    from robotol.optimize.run import OptimizationResult
 
 # strict like the rest of the schema: no silent conversion of "1" or true to a number; lists arrive as tuples.
 _STRICT = ConfigDict(extra="forbid", frozen=True, strict=True)
@@ -372,46 +367,3 @@ def _check_tolerance_range(origin: str, name: str, entry, *, is_angle: bool) -> 
                 f"{origin}: optimize.costs.{name}.{key}: {max(values):g}{unit} is too large; "
                 f"a tolerance of {name} must be at most {limit:g}{unit}"
             )
-
-
-def optimize_study(study, *, progress=None, executor=None) -> OptimizationResult:
-    """Run a study that has an ``[optimize]`` section and return its optimisation.
-
-    A view of :func:`robotol.study.run_study`: the whole study runs once (its estimators and analyses, whose
-    Taguchi ANOVA the Sobol cross-check reuses) and this returns ``StudyResult.optimization``; call ``run_study``
-    to keep the rest.
-
-    Parameters
-    ----------
-    study : str, PathLike, StudyFile or ResolvedStudy
-        A study file path, or a study already read (:func:`robotol.study.loader.read_study`) or resolved
-        (:func:`robotol.study.load_study`).
-    progress : callable, optional
-        ``progress(done, total)`` of the run, in kinematics evaluations.
-    executor : concurrent.futures.Executor, optional
-        Where the kinematics tasks run (a process pool, a dask client's executor); the results do not depend on it.
-
-    Raises
-    ------
-    StudyFileError
-        A study without an ``[optimize]`` section, or one inconsistent with the rest of the study.
-    """
-    # Imported here: the loader's schema imports this module, so a module-level import would be circular, and
-    # validating a study file should not load the estimators.
-    from robotol.study.loader import StudyFile, read_study
-    from robotol.study.pipeline import run_study
-    from robotol.study.resolve import ResolvedStudy
-
-    if not isinstance(study, str | os.PathLike | StudyFile | ResolvedStudy):
-        raise StudyFileError(
-            f"optimize_study takes a study file path or a StudyFile (or a ResolvedStudy); got {type(study).__name__}"
-        )
-    if isinstance(study, str | os.PathLike):
-        study = read_study(study)
-    loaded = study.study if isinstance(study, ResolvedStudy) else study
-    if loaded.config.optimize is None:
-        raise StudyFileError(f"{loaded.origin}: has no [optimize] section; add one to optimise tolerances")
-    optimization = run_study(study, progress=progress, executor=executor).optimization
-    if optimization is None:  # run_study runs every [optimize] section: a broken invariant, not bad input
-        raise RuntimeError(f"{loaded.origin}: run_study returned no optimisation for an [optimize] section")
-    return optimization

@@ -54,7 +54,7 @@ from robotol.options import Distribution, LengthUnit
 if TYPE_CHECKING:
     from robotol.design.factors import ToleranceFactor
     from robotol.kinematics import Robot
-    from robotol.study.loader import StudyFile
+    from robotol.study.config.loader import StudyFile
 
 _STRICT = ConfigDict(extra="forbid", frozen=True, strict=True)
 FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
