@@ -87,3 +87,20 @@ def test_taguchi_analytic_and_sobol_cut_over_poses(puma_many_poses):
     small = sobol_indices(robot, few, cases.parameters, cases.tolerances[0], samples=64, memory_bytes=2**20)
     large = sobol_indices(robot, few, cases.parameters, cases.tolerances[0], samples=64, memory_bytes=2**30)
     np.testing.assert_array_equal(small.total, large.total)
+
+
+def test_montecarlo_deviation_sets_are_held_within_the_budget():
+    # A single pose and many cases: the task's errors are small, but the flat deviation sets (every parameter of
+    # the robot, toleranced or not, per case and sample) of all its cases at once were over twice the budget.
+    robot = load_robot("puma560")
+    poses = joint_poses(robot, np.zeros((1, robot.n_joints)))
+    factor = tolerance_factor("a2", [0.0001, 0.0002])
+    cases = ToleranceCases((factor.parameter,), np.linspace(0.0001, 0.0002, 16)[:, np.newaxis])
+    budget = 16 * 2**20
+    tracemalloc.start()
+    try:
+        montecarlo_estimate(robot, cases, poses, samples=10 * BLOCK_SAMPLES, seed=2, memory_bytes=budget)
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    assert peak < budget, peak / budget

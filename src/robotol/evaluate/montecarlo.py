@@ -145,8 +145,16 @@ def _montecarlo_task(
     ]
     multipliers = np.concatenate(draws, axis=0 if work.common else 1)
     tolerances = work.tolerances[cases.start : cases.stop, np.newaxis, :]
-    deviations = scaled_deviations(work.robot, work.indices, tolerances, multipliers)
-    errors = evaluate_deviations(work.robot, poses, deviations, work.response, work.orientation_metric)
+    # One case at a time: the flat deviation sets hold every parameter of the robot (toleranced or not), several
+    # times the task's errors, so all cases at once would exceed the budget (and page-fault a fresh array each
+    # task). Each evaluation is element-wise, so the errors are those of one call on all cases.
+    errors = np.empty((len(cases), multipliers.shape[-2], poses.count))
+    for row in range(len(cases)):
+        deviations = scaled_deviations(
+            work.robot, work.indices, tolerances[row], multipliers if work.common else multipliers[row]
+        )
+        errors[row] = evaluate_deviations(work.robot, poses, deviations, work.response, work.orientation_metric)
+        del deviations
     sums = np.empty((len(counts), 3, len(cases), poses.count))
     pieces = []
     offset = 0
