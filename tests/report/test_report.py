@@ -93,3 +93,14 @@ def test_findings_state_the_ranking():
     top = max(contributions, key=contributions.get)
     assert f"largest contributions {top} {contributions[top]:.1f} %" in markdown
     assert np.isfinite(contributions[top])
+
+
+def test_unreachable_table_of_a_study_without_pose_sets_is_empty():
+    # A study without [[pose_sets]] has no workspace and so no unreachable points: an empty table, not a crash.
+    from robotol.report.workspace_tables import unreachable_table
+
+    result = run_study(study_from_text(STUDY, origin="r.toml", base_directory="."))
+    assert result.workspace is None
+    table = unreachable_table(result)
+    assert table.rows == ()
+    assert [column.name for column in table.columns][:2] == ["point", "pose set"]

@@ -124,9 +124,10 @@ def unreachable_table(result: StudyResult) -> ResultTable:
         Column("z", unit),
         Column("reason", kind="text"),
     )
+    pose_sets = () if result.workspace is None else result.workspace.pose_sets
     rows = tuple(
         (name, pose_set.prefix, *(float(value) for value in position), reason)
-        for pose_set in result.workspace.pose_sets
+        for pose_set in pose_sets
         for name, position, reason in zip(
             pose_set.unreachable_names, pose_set.unreachable_positions, pose_set.unreachable_reasons, strict=True
         )
