@@ -1,6 +1,7 @@
 """Shared small studies for the study tests (fast: a 16-case planar study with few Monte Carlo samples)."""
 
 import pytest
+
 from study_samples import SMALL_STUDY
 
 
