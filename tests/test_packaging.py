@@ -126,3 +126,11 @@ def test_the_package_is_marked_as_typed_and_ships_the_marker():
     assert (ROOT / "src" / "robotol" / "py.typed").is_file()
     assert "py.typed" in PROJECT["tool"]["setuptools"]["package-data"]["robotol"]
     assert PROJECT["tool"]["mypy"]["files"] == ["src"]
+
+
+def test_mypy_checks_every_module_of_src():
+    # No module is exempt from the type check: an override may only declare untyped third-party imports.
+    for override in PROJECT["tool"]["mypy"].get("overrides", []):
+        assert "ignore_errors" not in override, override["module"]
+        modules = [override["module"]] if isinstance(override["module"], str) else override["module"]
+        assert not any(module == "robotol" or module.startswith("robotol.") for module in modules), modules

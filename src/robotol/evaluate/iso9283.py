@@ -476,7 +476,7 @@ class Iso9283Statistics(Displayed):
         ``ap_max``, the same for ``rp``, all in the robot's length unit (not recorded here), and with limits
         ``ap_within``, ``rp_within`` (fractions of the robots within the limit at that pose)."""
         columns = {"pose_index": np.arange(self.ap_mean.shape[0]), **self.frame_columns()}
-        units = {name: "fraction" for name in ("ap_within", "rp_within") if name in columns}
+        units: dict[str, str] = {name: "fraction" for name in ("ap_within", "rp_within") if name in columns}
         return frame_from_columns("Iso9283Statistics.to_frame", columns, units)
 
 

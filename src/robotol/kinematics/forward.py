@@ -187,11 +187,13 @@ def urdf_steps(robot: Robot, parameters: np.ndarray):
     unit axis in the placement frame), motion_rotation (..., 3, 3) or None (prismatic), motion_translation (..., 3)
     or None (revolute).
     """
+    axes = robot.axes
+    assert axes is not None, "a URDF robot has its joint axes (Robot checks them)"
     for joint in range(robot.n_joints):
         x, y, z, roll, pitch, yaw, value, tilt_a, tilt_b = (parameters[..., joint, kind] for kind in range(9))
         origin = np.stack((x, y, z), axis=-1)
         placement = rotations_from_rpy(roll, pitch, yaw)
-        axis = tilted_axes(robot.axes[joint], tilt_a, tilt_b)
+        axis = tilted_axes(axes[joint], tilt_a, tilt_b)
         if robot.joint_types[joint] == "revolute":
             yield origin, placement, axis, axis_rotations(axis, value), None
         else:
@@ -256,13 +258,15 @@ def _urdf_chain_end(
     tilt is one more elementary rotation.
     """
     m, n = joints.shape
+    axes = robot.axes
+    assert axes is not None, "a URDF robot has its joint axes (Robot checks them)"
     joint_rows = np.ascontiguousarray(joints.T)  # (n, m)
     # One pass over the deviations says which parameters vary in this chunk; the others stay nominal scalars.
     varying = np.zeros((n, 9), dtype=bool) if deviations is None else np.any(deviations != 0.0, axis=0)
 
     def value(joint: int, kind: int):
         nominal = float(robot.dh[joint, kind])
-        return nominal + deviations[:, joint, kind] if varying[joint, kind] else nominal
+        return nominal + deviations[:, joint, kind] if deviations is not None and varying[joint, kind] else nominal
 
     frame = _Frame(base, m)
     offset = URDF_KINDS.index("offset")
@@ -277,7 +281,7 @@ def _urdf_chain_end(
                 frame.rotate(k, angle)
         motion = joint_rows[joint] + value(joint, offset)
         tilt_a, tilt_b = value(joint, 7), value(joint, 8)
-        coordinate = _coordinate_axis(robot.axes[joint])
+        coordinate = _coordinate_axis(axes[joint])
         prismatic = robot.joint_types[joint] == "prismatic"
         if coordinate is not None and not varying[joint, 7:9].any() and tilt_a == 0.0 and tilt_b == 0.0:
             k, sign = coordinate
@@ -287,7 +291,7 @@ def _urdf_chain_end(
             else:
                 frame.rotate(k, signed)
             continue
-        axis = tilted_axes(robot.axes[joint], tilt_a, tilt_b)  # (3,) or (m, 3)
+        axis = tilted_axes(axes[joint], tilt_a, tilt_b)  # (3,) or (m, 3)
         if prismatic:
             for k in range(3):
                 frame.translate(k, axis[..., k] * motion)
@@ -344,8 +348,9 @@ def forward_kinematics(
     try:
         batch = joints.shape[:-1] if table is None else np.broadcast_shapes(joints.shape[:-1], table.shape[:-2])
     except ValueError:
+        given = np.asarray(deviations, dtype=float).shape  # _check_deviations has converted it once already
         raise KinematicsError(
-            f"robot {robot.name!r}: the batch axes of joints {joints.shape} and deviations {np.shape(deviations)} "
+            f"robot {robot.name!r}: the batch axes of joints {joints.shape} and deviations {given} "
             "do not broadcast together"
         ) from None
     joints = np.broadcast_to(joints, (*batch, n))
@@ -462,7 +467,9 @@ def _link_terms(
         links = joint_links.get(kind)
         if links is not None and links.any():
             return True
-        return first is not None and bool(first[:, kind].any() or deviations[..., kind].any())
+        if first is None or deviations is None:
+            return False
+        return bool(first[:, kind].any() or deviations[..., kind].any())
 
     kinds = [kind for kind in _ROW_KINDS if varies(kind)]
     block = scratch.array("rows", (len(kinds), n, *batch))  # one block for the varying rows

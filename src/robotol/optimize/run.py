@@ -21,7 +21,7 @@ import concurrent.futures
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, TypedDict
 
 import numpy as np
 
@@ -50,6 +50,7 @@ from robotol.optimize.yield_target import (
     confirm_yield,
     first_order_yields,
 )
+from robotol.options import TargetAggregate
 
 
 @dataclass(frozen=True)
@@ -295,12 +296,31 @@ def confirm_by_montecarlo(
     )
 
 
+class _SearchSettings(TypedDict):
+    """The allocation search's keywords of :func:`allocate` and :func:`allocate_for_yield`."""
+
+    method: str
+    max_combinations: int
+    starts: int
+    pareto_points: int
+    seed: int
+
+
+class _PropagationSettings(TypedDict):
+    """The first-order propagation's keywords of :func:`first_order_yields` and :func:`confirm_yield`."""
+
+    response: str
+    orientation_metric: str
+    distribution: str
+    k: float
+
+
 def taguchi_anova_importance(
     robot,
     poses: NominalPoses,
     inner: InnerDesign,
     noise: NoisePlan | None,
-    aggregate: str,
+    aggregate: TargetAggregate,
     settings: OptimizationSettings,
     executor: concurrent.futures.Executor | None = None,
     memory_bytes: int = DEFAULT_MEMORY_BYTES,
@@ -381,7 +401,7 @@ def optimize_tolerances(
         distribution=settings.distribution,
         k=settings.k,
     )
-    search = {
+    search: _SearchSettings = {
         "method": settings.method,
         "max_combinations": settings.max_combinations,
         "starts": settings.starts,
@@ -394,7 +414,7 @@ def optimize_tolerances(
     if yield_target is None:
         allocation = allocate(model, costs, target, **search, executor=executor, memory_bytes=memory_bytes)
     else:
-        propagation = {
+        propagation: _PropagationSettings = {
             "response": settings.response,
             "orientation_metric": settings.orientation_metric,
             "distribution": settings.distribution,

@@ -45,7 +45,7 @@ def measured_document(result: MeasuredAnalysis) -> dict[str, Any]:
                 {
                     "factor": line.factor,
                     "sn_means": line.sn_means.tolist(),
-                    "response_means": line.response_means.tolist(),
+                    "response_means": None if line.response_means is None else line.response_means.tolist(),
                     "delta": line.delta,
                     "response_delta": line.response_delta,
                     "rank": line.rank,

@@ -391,11 +391,11 @@ def tightening_table(analysis: StudyAnalysis, factor_count: int, *, db_ratio: bo
     sets = [(0, basis.reference)] + [
         (choice.tightened_count, item) for choice in analysis.tightening for item in choice.sets
     ]
-    rows = []
+    set_rows = []
     for count, item in sets:
         value = item.sn[chooser]
         improvement = percent_improvement(np.array([reference_sn, value]), 0)
-        rows.append(
+        set_rows.append(
             (
                 count,
                 ", ".join(item.tightened) or "none (all loose)",
@@ -411,7 +411,7 @@ def tightening_table(analysis: StudyAnalysis, factor_count: int, *, db_ratio: bo
         f"tightening_{_suffix(analysis)}",
         f"Best tightening choices, {analysis.response} ({analysis.estimator})",
         columns,
-        tuple(rows),
+        tuple(set_rows),
         note=(
             f"Tightened: at the tightest candidate tolerance, every other factor at its loosest; improvements "
             f"against the all-loose set (row 0); sets tied with the best (within tie_tolerance_db) share its k. "

@@ -72,7 +72,9 @@ def _cube(study: StudyFile, robot: Robot, section: Iso9283Section) -> tuple[Cube
             cube = largest_reachable_cube(robot, cube_section.box_low, cube_section.box_high, tool)
         else:
             orientation = np.eye(3) if cube_section.rpy_deg is None else rpy_rotation(cube_section.rpy_deg)
-            cube = TestCube(cube_section.centre, cube_section.edge, orientation)
+            centre, edge = cube_section.centre, cube_section.edge
+            assert centre is not None and edge is not None, "the section holds a box or a centre and an edge"
+            cube = TestCube(np.asarray(centre, dtype=float), edge, orientation)
     except StudyFileError:
         raise
     except RobotolError as error:
@@ -197,7 +199,7 @@ def run_iso9283(
     robot, section, cube = resolved.robot, plan.section, plan.cube
     reached = cube.reachable
     names = tuple(cube.names[index] for index in reached)
-    poses = joint_poses(robot, np.stack([cube.joints[index] for index in reached]), names=names)
+    poses = joint_poses(robot, np.stack([solution for solution in cube.joints if solution is not None]), names=names)
     units = iso9283_population(
         robot,
         poses,

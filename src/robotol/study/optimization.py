@@ -105,6 +105,7 @@ def _target(section: OptimizeSection, response_unit: str, study) -> Target:
             f"got {target.unit!r}; the {section.response} error of this study is in {response_unit!r} "
             "(units are not converted)",
         )
+    assert target.max_rms_error is not None, "the target section holds exactly one target; min_yield goes elsewhere"
     return Target("max_rms_error", target.max_rms_error, section.aggregate)
 
 
@@ -125,6 +126,7 @@ def _yield_target(section: OptimizeSection, resolved: ResolvedStudy) -> YieldTar
             ("optimize", "aggregate"),
             'a yield target is per pose: use aggregate = "worst" (and target.at for every pose at once)',
         )
+    assert section.target.min_yield is not None, "called only for a min_yield target"
     return YieldTarget(
         min_yield=section.target.min_yield,
         limit=limit.limit,

@@ -26,7 +26,9 @@ from robotol.evaluate.budget import DEFAULT_MEMORY_BYTES
 from robotol.evaluate.distributions import second_moment
 from robotol.evaluate.montecarlo import montecarlo_estimate
 from robotol.evaluate.population import PopulationStatistics
+from robotol.evaluate.results import AnalyticEstimate, MonteCarloEstimate, TaguchiEstimate
 from robotol.evaluate.taguchi import taguchi_estimate
+from robotol.options import PoseAggregate
 from robotol.study.config.loader import StudyFile, read_study, study_from_config
 from robotol.study.config.schema import StudyConfig
 from robotol.study.distribution import deviation_distribution, first_order_distribution
@@ -95,8 +97,9 @@ def planned_evaluations(resolved: ResolvedStudy) -> int:
     per_response = 0
     if "taguchi" in resolved.estimators:
         per_response += cases * resolved.noise.runs * poses
-    if "montecarlo" in resolved.estimators:
-        per_response += cases * config.estimators.montecarlo.samples * poses
+    montecarlo = config.estimators.montecarlo
+    if "montecarlo" in resolved.estimators and montecarlo is not None:
+        per_response += cases * montecarlo.samples * poses
     if "analytic" in resolved.estimators:
         per_response += poses
     return per_response * len(resolved.responses) + optimize_evaluations(resolved)
@@ -145,6 +148,7 @@ def _estimate(
     robot, poses = resolved.robot, resolved.poses
     cases = resolved.inner if cases is None else cases
     sn_low = sn_high = None
+    result: TaguchiEstimate | MonteCarloEstimate | AnalyticEstimate
     if estimator == "taguchi":
         result = taguchi_estimate(
             robot,
@@ -170,6 +174,7 @@ def _estimate(
         progress.advance(result.evaluations)
     elif estimator == "montecarlo":
         section = config.estimators.montecarlo
+        assert section is not None, "the Monte Carlo estimator runs only for a study with [estimators.montecarlo]"
         limit = resolved.spec_limit(response) if populations is not None else None
         result = montecarlo_estimate(
             robot,
@@ -249,7 +254,7 @@ def _distribution_spread(distribution: str, k: float) -> DeviationSpread:
 class _DirectSets:
     """Evaluates tolerance sets of one response directly (for the tightening choices), each set once per estimator."""
 
-    def __init__(self, resolved: ResolvedStudy, response: str, aggregate: str, executor=None) -> None:
+    def __init__(self, resolved: ResolvedStudy, response: str, aggregate: PoseAggregate, executor=None) -> None:
         self.executor = executor
         self.resolved = resolved
         self.response = response
@@ -288,7 +293,7 @@ def _analyse(
     improvement = percent_improvement(sn, plan.reference_case)
     terms = list(variance.significant_terms())
     if not terms:
-        terms = [row.term for row in variance.term_rows if not row.pooled]
+        terms = [row.term for row in variance.term_rows if not row.pooled and row.term is not None]
     best = np.array([line.best_level for line in table.factors], dtype=int)
     prediction = predict(levels, sn, names, terms, best)
     montecarlo = config.estimators.montecarlo
@@ -400,14 +405,12 @@ def run_study(
     # The optimisation problem is built first: a target that cannot apply is refused before the long run.
     problem = optimization_problem(resolved)
     tracker = _Progress(progress, planned_evaluations(resolved))
-    estimates = []
     populations: dict[str, PopulationStatistics] = {}
-    for response in resolved.responses:
-        for estimator in resolved.estimators:
-            estimates.append(
-                _estimate(resolved, estimator, response, tracker, populations=populations, executor=executor)
-            )
-    estimates = tuple(estimates)
+    estimates = tuple(
+        _estimate(resolved, estimator, response, tracker, populations=populations, executor=executor)
+        for response in resolved.responses
+        for estimator in resolved.estimators
+    )
     analyses = tuple(_analyse(resolved, estimate, estimates, executor) for estimate in estimates)
     optimization = None
     if problem is not None:

@@ -94,13 +94,16 @@ class ResolvedPoseSet:
         return len(self.names)
 
 
-_KEYS_OF_METHOD = {
+_KEYS_OF_METHOD: dict[str, tuple[str, ...]] = {
     "grid": ("points",),
     "sobol": ("samples",),
     "latin-hypercube": ("samples",),
     "csv": ("file",),
 }
-_KEYS_OF_SPACE = {"joint": ("ranges_deg",), "cartesian": ("box_low", "box_high", "rpy_deg", "rotation", "initial_deg")}
+_KEYS_OF_SPACE: dict[str, tuple[str, ...]] = {
+    "joint": ("ranges_deg",),
+    "cartesian": ("box_low", "box_high", "rpy_deg", "rotation", "initial_deg"),
+}
 
 
 def _check_keys(study: StudyFile, path: tuple, section: PoseSetSection) -> None:
@@ -182,6 +185,7 @@ def _joint_ranges(study: StudyFile, path: tuple, section: PoseSetSection, robot:
 
 
 def _csv_rows(study: StudyFile, path: tuple, section: PoseSetSection, widths) -> tuple[np.ndarray, tuple[int, ...]]:
+    assert section.file is not None, "_check_keys requires file for the csv method"
     location = Path(section.file)
     if not location.is_absolute():
         location = study.base_directory / location
@@ -219,6 +223,7 @@ def _joint_set(study: StudyFile, path: tuple, section: PoseSetSection, robot: Ro
         if section.method == "grid":
             values = grid_points(low, high, _grid_counts(study, path, section.points, robot.n_joints, "joint"))
         else:
+            assert section.samples is not None, "_check_keys requires samples for the sampled methods"
             values = sample_points(low, high, section.samples, method=section.method, seed=section.seed)
     names = pose_set_names(prefix, values.shape[0])
     return ResolvedPoseSet(
@@ -273,6 +278,7 @@ def _cartesian_set(
             positions = grid_points(low, high, counts)
             weights = grid_weights(low, high, counts)
         else:
+            assert section.samples is not None, "_check_keys requires samples for the sampled methods"
             positions = sample_points(low, high, section.samples, method=section.method, seed=section.seed)
             weights = np.full(positions.shape[0], box_volume / positions.shape[0])
     initial = None

@@ -26,8 +26,8 @@ from robotol.design.catalogue import get_array
 from robotol.design.factors import ToleranceFactor, parameter_flat_indices, tolerance_factor
 from robotol.design.inner import InnerDesign, inner_design
 from robotol.design.noise import NoisePlan, noise_plan
-from robotol.design.resolution import Placement, describe_placement, place_factors
-from robotol.errors import RobotolError, StudyFileError
+from robotol.design.resolution import Placement, PlacementMethod, describe_placement, place_factors
+from robotol.errors import RobotFileError, RobotolError, StudyFileError
 from robotol.evaluate.poses import NominalPoses, joint_poses
 from robotol.kinematics import Robot, load_robot, load_urdf, robot_from_mapping
 from robotol.kinematics.inverse import inverse_kinematics, length_scale
@@ -36,7 +36,7 @@ from robotol.study.config.checks import AUTO, FULL_FACTORIAL, RESPONSES_OF_MEASU
 from robotol.study.config.iso9283_section import check_iso9283
 from robotol.study.config.loader import StudyFile
 from robotol.study.config.problems import format_value
-from robotol.study.config.schema import AnalysisSection
+from robotol.study.config.schema import AnalysisSection, ReferenceCase
 from robotol.study.pose_sets import ResolvedPoseSet, resolve_pose_sets
 from robotol.study.rpy_check import rpy_inflation_of_poses
 from robotol.study.spec import ResponseLimit, resolve_spec
@@ -262,14 +262,19 @@ def _robot(study: StudyFile) -> Robot:
         elif section.urdf is not None:
             robot = _urdf_robot(study, section)
         else:
+            assert section.inline is not None, "the robot section holds exactly one of its four keys"
             robot = robot_from_mapping(section.inline, origin=INLINE_ORIGIN)
     except StudyFileError:
         raise
     except RobotolError as error:
-        key_path = getattr(error, "key_path", None)
-        if key == "inline" and key_path is not None:
+        if (
+            key == "inline"
+            and isinstance(error, RobotFileError)
+            and error.key_path is not None
+            and error.reason is not None
+        ):
             # Located at the inline key itself (file line and robot.inline.links[2].a), as the study's own keys are.
-            raise study.error(("robot", "inline", *key_path), error.reason) from None
+            raise study.error(("robot", "inline", *error.key_path), error.reason) from None
         # The located error names the file and robot.inline once; the robot reader's own origin would repeat them.
         message = str(error).removeprefix(f"{INLINE_ORIGIN}: ")
         raise study.error(("robot", key), message) from None
@@ -438,6 +443,7 @@ def _factors(study: StudyFile, robot: Robot) -> tuple[ToleranceFactor, ...]:
                 "are not converted: give them in that unit",
             )
         values = section.tolerances_deg if section.tolerances_deg is not None else section.tolerances
+        assert values is not None, "check_config requires exactly one of tolerances and tolerances_deg"
         if section.tolerances is not None:
             _check_length_tolerances(study, robot, (*path, "tolerances"), section.tolerances)
         key = "tolerances" if section.tolerances is not None else "tolerances_deg"
@@ -528,13 +534,14 @@ def inner_placement(study: StudyFile, inner: InnerDesign) -> Placement:
     placement = describe_placement(
         inner.array, inner.columns, _interaction_pairs(study, inner.factors), names=inner.factor_names
     )
+    method: PlacementMethod
     if section.array == AUTO:
         method = "smallest"
     elif section.columns is not None:
         method = "given"
     else:
-        pairs = _interaction_pairs(study, inner.factors)
-        method = place_factors(inner.array, [factor.levels for factor in inner.factors], pairs).method
+        interactions = _interaction_pairs(study, inner.factors)
+        method = place_factors(inner.array, [factor.levels for factor in inner.factors], interactions).method
     return dataclasses.replace(placement, method=method)
 
 
@@ -595,7 +602,7 @@ def _noise(study: StudyFile, count: int) -> NoisePlan:
         raise study.error((*path, "columns" if columns is not None else "array"), str(error)) from None
 
 
-def _reference_case(study: StudyFile, inner: InnerDesign, path: tuple[str, ...], value: int | str) -> int:
+def _reference_case(study: StudyFile, inner: InnerDesign, path: tuple[str, ...], value: ReferenceCase) -> int:
     """0-based reference case: a given case number, or the loosest case (``path`` is the key that set it).
 
     The loosest case has every factor at its last (loosest) tolerance; an orthogonal array may have no such

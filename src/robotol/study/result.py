@@ -24,7 +24,7 @@ from robotol.design.assignment import Alias
 from robotol.display import Displayed, frame_from_columns, freeze_arrays
 from robotol.errors import RobotolError
 from robotol.evaluate.aggregate import aggregate_sn as aggregate_sn
-from robotol.options import RESPONSES
+from robotol.options import RESPONSES, PoseAggregate
 from robotol.study.config.schema import StudyConfig
 from robotol.study.spec_result import SpecResult
 from robotol.study.workspace import WorkspaceSummary
@@ -274,7 +274,7 @@ class SNEstimate(Displayed):
         """(cases,) -10 log10 of the mean square averaged over poses, dB."""
         return aggregate_sn(self.sn, self.mean_square, "pooled")
 
-    def aggregate(self, name: str) -> np.ndarray:
+    def aggregate(self, name: PoseAggregate) -> np.ndarray:
         """The aggregate over poses named ``name`` (``"mean"``, ``"worst"`` or ``"pooled"``), (cases,)."""
         return aggregate_sn(self.sn, self.mean_square, name)
 

@@ -89,7 +89,7 @@ def inflated_rpy_poses(
     flagged = (margin <= RPY_PITCH_MARGIN_DEG) | (ratio >= RPY_INFLATION_LIMIT)
     return tuple(
         RpyInflation(
-            pose=str(names[index]),
+            pose=str(names[int(index)]),
             pitch_deg=float(pitch[index]),
             margin_deg=float(margin[index]),
             inflation=float(ratio[index]),

@@ -15,7 +15,7 @@ from itertools import pairwise
 from robotol.analysis.terms import interaction_readings
 from robotol.kinematics.robot import parameter_is_angle
 from robotol.study.config.problems import StudyProblem, format_value
-from robotol.study.config.schema import RESPONSE_NAMES, StudyConfig
+from robotol.study.config.schema import RESPONSE_NAMES, AnalysisOverrideSection, AnalysisSection, StudyConfig
 
 FULL_FACTORIAL = "full-factorial"
 RESPONSES_OF_MEASURE = {"position": ("position",), "orientation": ("orientation",), "both": RESPONSE_NAMES}
@@ -68,7 +68,7 @@ def _check_poses(config: StudyConfig) -> None:
         if has_joints == has_target:
             detail = "both are given" if has_joints else "neither is given"
             raise StudyProblem(path, f"give exactly one of joints_deg or position (a Cartesian target); {detail}")
-        if has_joints:
+        if pose.joints_deg is not None:
             for key in ("rpy_deg", "rotation", "initial_deg"):
                 if getattr(pose, key) is not None:
                     raise StudyProblem((*path, key), "applies to a Cartesian target (position) only, not to joints_deg")
@@ -115,6 +115,7 @@ def _check_factors(config: StudyConfig) -> None:
             raise StudyProblem((*path, "unit"), f"{factor.parameter} is an angle; tolerances_deg are in degrees")
         key = "tolerances_deg" if is_angle else "tolerances"
         values = factor.tolerances_deg if is_angle else factor.tolerances
+        assert values is not None, "the checks above leave exactly the key that fits the parameter"
         if len(values) < 2:
             raise StudyProblem(
                 (*path, key), f"got {format_value(values)}; a factor needs at least two candidate tolerances"
@@ -224,7 +225,7 @@ def _check_analysis(config: StudyConfig) -> None:
     names = factor_names(config)
     enabled = config.estimators.enabled()
     measured = RESPONSES_OF_MEASURE[config.responses.measure]
-    tables: list[tuple[tuple[str, ...], object]] = [(("analysis",), analysis)]
+    tables: list[tuple[tuple[str, ...], AnalysisSection | AnalysisOverrideSection]] = [(("analysis",), analysis)]
     for response in RESPONSE_NAMES:
         override = analysis.override(response)
         if override is None:

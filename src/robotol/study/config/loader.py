@@ -18,6 +18,7 @@ from pathlib import Path
 from typing import Any
 
 from pydantic import BaseModel, ValidationError
+from pydantic_core import ErrorDetails
 
 from robotol.errors import StudyFileError
 from robotol.locate import line_of
@@ -254,7 +255,7 @@ def _clean_path(location: tuple[Any, ...], mapping: Any) -> tuple[str | int, ...
     return tuple(path)
 
 
-def _describe(problem: dict[str, Any], path: tuple[str | int, ...]) -> str:
+def _describe(problem: ErrorDetails, path: tuple[str | int, ...]) -> str:
     kind = problem["type"]
     value = problem.get("input")
     context = problem.get("ctx") or {}

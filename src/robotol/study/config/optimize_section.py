@@ -52,6 +52,7 @@ import math
 from collections.abc import Mapping, Sequence
 from typing import TYPE_CHECKING, Annotated, Literal
 
+import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
 from robotol.errors import StudyFileError
@@ -163,7 +164,8 @@ class TableCostEntry(BaseModel):
 
     def cost_model(self, api_per_user: float) -> GradeTable:
         """The table with its tolerances in API units."""
-        return GradeTable(tolerances=self.tolerances, costs=self.costs).with_unit_scale(api_per_user)
+        table = GradeTable(tolerances=np.asarray(self.tolerances), costs=np.asarray(self.costs))
+        return table.with_unit_scale(api_per_user)
 
 
 CostEntry = Annotated[ReciprocalCostEntry | ExponentialCostEntry | TableCostEntry, Field(discriminator="model")]
@@ -215,6 +217,7 @@ class TargetSection(BaseModel):
             return math.nan
         if self.max_rms_error is not None:
             return self.max_rms_error**2
+        assert self.min_sn_db is not None, "the validator requires exactly one target"
         return 10.0 ** (-self.min_sn_db / 10.0)
 
 
@@ -351,7 +354,7 @@ class OptimizeSection(BaseModel):
             else:
                 bounds = None
             try:
-                result.append(FactorCost(name=name, model=model, grades=grades, bounds=bounds))
+                result.append(FactorCost(name=name, model=model, grades=np.asarray(grades, dtype=float), bounds=bounds))
             except ValueError as error:
                 raise StudyFileError(f"{origin}: optimize.costs.{name}: {error}") from error
         return tuple(result)

@@ -48,6 +48,8 @@ MAX_SEARCH_LIMIT = 10**9
 FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
 PositiveFloat = Annotated[float, Field(gt=0.0, allow_inf_nan=False)]
 Name = Annotated[str, Field(min_length=1, max_length=64, pattern=r"^[A-Za-z][A-Za-z0-9_.+-]*$")]
+ReferenceCase = int | Literal["loosest"]
+"""A tolerance case: its 1-based number, or ``"loosest"`` (every factor at its loosest tolerance)."""
 Parameter = Annotated[
     str,
     Field(
@@ -166,8 +168,8 @@ class WorkspaceSection(_Section):
 
     @field_validator("case")
     @classmethod
-    def _case(cls, value: Any) -> int | str | None:
-        return _check_reference_case(value)
+    def _case(cls, value: Any) -> ReferenceCase | None:
+        return None if value is None else _check_reference_case(value)
 
 
 class RunSection(_Section):
@@ -284,11 +286,9 @@ class EstimatorsSection(_Section):
         return tuple(name for name in ESTIMATOR_NAMES if getattr(self, name) is not None)
 
 
-def _check_reference_case(value: Any) -> int | str | None:
-    if value is None:
-        return value
+def _check_reference_case(value: Any) -> ReferenceCase:
     if value == "loosest" and isinstance(value, str):
-        return value
+        return "loosest"
     if isinstance(value, int) and not isinstance(value, bool) and value >= 1:
         return value
     raise ValueError(f'got {value!r}; allowed: a case number >= 1 or "loosest"')
@@ -328,8 +328,8 @@ class AnalysisOverrideSection(_Section):
 
     @field_validator("reference_case")
     @classmethod
-    def _reference_case(cls, value: Any) -> int | str | None:
-        return _check_reference_case(value)
+    def _reference_case(cls, value: Any) -> ReferenceCase | None:
+        return None if value is None else _check_reference_case(value)
 
 
 class AnalysisSection(_Section):
@@ -362,7 +362,7 @@ class AnalysisSection(_Section):
 
     @field_validator("reference_case")
     @classmethod
-    def _reference_case(cls, value: Any) -> int | str:
+    def _reference_case(cls, value: Any) -> ReferenceCase:
         if value is None:
             raise ValueError('got None; allowed: a case number >= 1 or "loosest"')
         return _check_reference_case(value)
