@@ -55,6 +55,14 @@ def test_run_study_carries_the_optimisation_that_optimize_study_returns(small):
     np.testing.assert_array_equal(alone.ranking.anova, optimization.ranking.anova)
 
 
+def test_the_result_repr_names_the_optimisation(small):
+    _, result = small
+    lines = repr(result).splitlines()
+    line = next(line for line in lines if line.startswith("  optimize: "))
+    assert f"cost {result.optimization.allocation.cost:.4g}" in line
+    assert len(lines) < 20
+
+
 def test_the_sobol_ranking_uses_the_runs_own_taguchi_anova(tmp_path, monkeypatch):
     # The [analysis] aggregate is the target's ("worst"): the ranking's SS are the main effects of that ANOVA.
     path = _study(tmp_path, ("[optimize]\n", '[analysis]\naggregate = "worst"\n\n[optimize]\n'))

@@ -533,6 +533,9 @@ class StudyResult(Displayed):
                 )
         if self.workspace is not None:
             lines.append(f"  workspace: {len(self.workspace.pose_sets)} pose sets (.workspace)")
+        if self.optimization is not None:
+            # The optimisation's own summary line, indented as one line of this one (.optimization for the rest).
+            lines.append("  optimize: " + self.optimization._summary_lines()[0].removeprefix("OptimizationResult: "))
         if self.identifiability is not None and self.identifiability.flagged:
             flagged = ", ".join(self.identifiability.flagged)
             lines.append(f"  no effect or redundant to first order over these poses: {flagged} (.identifiability)")
