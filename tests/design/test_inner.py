@@ -55,3 +55,17 @@ def test_bad_assignments_are_refused():
         full_factorial_design([_factors()[0], _factors()[0]])
     with pytest.raises(DesignError, match="at least one"):
         full_factorial_design([])
+
+
+def test_frame_keeps_every_factor_when_display_names_clash():
+    pytest.importorskip("pandas")
+    factors = [
+        tolerance_factor("a1", [0.1, 0.2], name="case"),
+        tolerance_factor("a2", [0.3, 0.4], name="X"),
+        tolerance_factor("theta1", [0.01, 0.02], name="X"),
+    ]
+    frame = inner_design(factors).to_frame()
+    assert list(frame.columns) == ["case", "a1", "a2", "theta1"]
+    assert list(frame["case"]) == [1, 2, 3, 4, 5, 6, 7, 8]
+    assert sorted(set(frame["a1"])) == [0.1, 0.2]
+    assert frame.attrs["units"] == {"theta1": "rad"}

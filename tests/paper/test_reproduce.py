@@ -169,3 +169,14 @@ def test_three_sigma_wording_as_a_yield(comparison):
     low, high = anomaly.quantity("yield_sigma_tol_low").computed, anomaly.quantity("yield_sigma_tol_high").computed
     assert low <= within(1.0) <= high
     assert "of the paper's 10,000 robots" in anomaly.summary and "were the tolerances 3 sigma" in anomaly.summary
+
+
+def test_the_comparison_shows_itself_briefly(comparison):
+    lines = repr(comparison).splitlines()
+    assert lines[0].startswith("PaperComparison: ") and len(lines) < 20
+    assert any(line.startswith("  Table 4: 32 cases") for line in lines)
+    frame = pytest.importorskip("pandas") and comparison.to_frame()
+    assert frame.shape == (16 + 32 + 32, 7)
+    assert list(frame["table"].unique()) == ["1", "3", "4"]
+    assert frame.attrs["units"]["taguchi_sn"] == "dB"
+    assert "<table" in comparison._repr_html_()

@@ -167,6 +167,7 @@ def test_the_run_report_shows_the_allocation(small, tmp_path, capsys):
     assert "figures/pareto.png" in section and (out / "figures" / "pareto.png").is_file()
     assert "Cheapest tolerances ([optimize])" in (out / "report.html").read_text(encoding="utf-8")
     assert load_results(out / "results.json").optimization is not None
+    assert "  [optimize] Cheapest tolerances: a1 (L1) " in capsys.readouterr().out
 
 
 def test_an_infeasible_target_is_stated_in_the_run_report(tmp_path, capsys):
@@ -176,6 +177,7 @@ def test_an_infeasible_target_is_stated_in_the_run_report(tmp_path, capsys):
     report = (out / "report.md").read_text(encoding="utf-8")
     assert "No answer: target min_sn_db = 80 dB (position S/N at every pose) cannot be met" in report
     assert not (out / "figures" / "pareto.png").exists()
+    assert "  [optimize] No answer: target min_sn_db = 80 dB" in capsys.readouterr().out
     # robotol optimize refuses the same study with that message.
     assert main(["optimize", str(path)]) == 2
     assert "cannot be met" in capsys.readouterr().err

@@ -103,6 +103,11 @@ def run_command(arguments: argparse.Namespace) -> int:
     print(f"{result.config.study.name}: {shape}; evaluations: {counts}")
     for line in findings(result):
         print(f"  {line}")
+    if result.optimization is not None:
+        from robotol.report.optimize_text import optimization_lines
+
+        # The answer (or why there is none); the target and method are in the report's section.
+        print(f"  [optimize] {optimization_lines(result.optimization)[2]}")
     if iso9283 is not None:
         print(f"  ISO 9283: {iso9283_sentence(iso9283)} (report: {out / 'iso9283' / 'iso9283.html'})")
     print(f"report: {out / 'report.html'} (also report.md, results.json, CSV tables, figures/)")

@@ -84,14 +84,18 @@ class InnerDesign(Displayed):
         return lines
 
     def to_frame(self) -> Any:
-        """One row per case: ``case`` (1-based), then one column per factor, named by its display name: the
-        case's tolerance (radians for angles, the length unit)."""
+        """One row per case: ``case`` (1-based), then one column per factor, named by its display name (by its
+        parameter when that name is ``case`` or another factor's too): the case's tolerance (radians for angles,
+        the length unit)."""
         columns: dict[str, Any] = {"case": np.arange(1, self.cases + 1)}
         units: dict[str, str] = {}
+        names = [factor.name for factor in self.factors]
         for index, factor in enumerate(self.factors):
-            columns[factor.name] = self.tolerances[:, index]
+            # Parameters are distinct (checked when the design is built); display names need not be.
+            column = factor.name if factor.name != "case" and names.count(factor.name) == 1 else factor.parameter
+            columns[column] = self.tolerances[:, index]
             if factor.is_angle:
-                units[factor.name] = "rad"
+                units[column] = "rad"
         return frame_from_columns("InnerDesign.to_frame", columns, units)
 
 

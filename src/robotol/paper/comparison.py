@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from robotol.analysis import TighteningChoice
+from robotol.display import Displayed, frame_from_columns
 from robotol.paper.printed import (
     PrintedAnovaTable,
     PrintedCaseTable,
@@ -282,9 +283,11 @@ class Anomaly:
         raise KeyError(key)
 
 
-@dataclass(frozen=True)
-class PaperComparison:
-    """The whole reproduction.
+@dataclass(frozen=True, repr=False)
+class PaperComparison(Displayed):
+    """The whole reproduction (a short ``repr``; ``to_frame()``: the per-case tables, one row per table and case:
+    ``table``, ``case`` (1-based), ``printed_taguchi_sn``, ``printed_montecarlo_sn``, ``taguchi_sn``,
+    ``montecarlo_sn``, ``analytic_sn``, all dB).
 
     Attributes
     ----------
@@ -320,3 +323,49 @@ class PaperComparison:
     anomalies: tuple[Anomaly, ...]
     studies: dict[str, Any] = field(default_factory=dict)
     study_files: dict[str, str] = field(default_factory=dict)
+
+    def _summary_lines(self) -> list[str]:
+        lines = [
+            f"PaperComparison: the paper's Tables 1-6 reproduced by robotol {self.robotol_version}, seed {self.seed}"
+        ]
+        for name, table in self.case_tables.items():
+            worst = float(np.max(np.abs(table.taguchi_difference)))
+            lines.append(
+                f"  Table {name}: {len(table.taguchi_sn)} cases, largest |Taguchi S/N - printed| {worst:.3g} dB; "
+                f"Monte Carlo {table.montecarlo_samples} samples per case"
+            )
+        reproduced = sum(item.reproduces for item in self.improvements)
+        agree = sum(item.agrees for item in self.choices)
+        lines.append(
+            f"  ANOVA tables {', '.join(self.anova_tables)}; improvements reproduced {reproduced} of "
+            f"{len(self.improvements)}; choices agreeing {agree} of {len(self.choices)}"
+        )
+        lines.append(f"  anomalies: {len(self.anomalies)} (.anomalies, docs/paper.md)")
+        lines.append("  next: .case_tables[...], .anova_tables[...], .to_frame() (the per-case tables)")
+        return lines
+
+    def to_frame(self) -> Any:
+        """The per-case tables, one row per table and case (see the class docstring for the columns)."""
+        columns: dict[str, list[Any]] = {
+            name: []
+            for name in (
+                "table",
+                "case",
+                "printed_taguchi_sn",
+                "printed_montecarlo_sn",
+                "taguchi_sn",
+                "montecarlo_sn",
+                "analytic_sn",
+            )
+        }
+        for name, table in self.case_tables.items():
+            count = len(table.taguchi_sn)
+            columns["table"] += [name] * count
+            columns["case"] += list(range(1, count + 1))
+            columns["printed_taguchi_sn"] += list(table.printed.taguchi_sn)
+            columns["printed_montecarlo_sn"] += list(table.printed.montecarlo_sn)
+            columns["taguchi_sn"] += list(table.taguchi_sn)
+            columns["montecarlo_sn"] += list(table.montecarlo_sn)
+            columns["analytic_sn"] += list(table.analytic_sn)
+        units = {name: "dB" for name in columns if name.endswith("_sn")}
+        return frame_from_columns("PaperComparison.to_frame", columns, units)
