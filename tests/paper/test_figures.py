@@ -87,3 +87,20 @@ def test_case_figures_show_both_differences_against_the_print(drawn, comparison,
         assert max(abs(published)) < 1e-3 and max(abs(taguchi)) > 5.0
     else:
         assert not any("as-published" in label for label in labels)
+
+
+def test_figures_drawn_on_two_cores_are_the_figures_drawn_here(comparison):
+    import argparse
+
+    from robotol.cli import paper as paper_command
+    from robotol.cli._engine import machine_cores
+
+    options = argparse.Namespace(workers=None, scheduler=None)
+    drawn = paper_command._drawn_figures(options, comparison)
+    if machine_cores() < 2:
+        assert drawn is None
+        return
+    here = paper_figures(comparison)
+    assert [figure.name for figure in drawn] == [figure.name for figure in here]
+    assert all(a == b for a, b in zip(drawn, here, strict=True))
+    assert paper_command._drawn_figures(argparse.Namespace(workers=1, scheduler=None), comparison) is None

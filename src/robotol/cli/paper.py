@@ -9,12 +9,15 @@ complete or not at all, and an existing non-empty one is refused unless ``--forc
 from __future__ import annotations
 
 import argparse
+import concurrent.futures
 import gc
 import importlib
+import multiprocessing
 import sys
+from typing import Any
 
 from robotol.atomic import atomic_directory, check_output_directory
-from robotol.cli._engine import add_engine_options, study_executor
+from robotol.cli._engine import add_engine_options, machine_cores, study_executor
 from robotol.cli._output import add_format_option, print_json
 
 
@@ -67,6 +70,40 @@ def _import_frozen(*modules: str) -> None:
             gc.enable()
 
 
+# The report's six figures take longer to draw than the studies take to run. With a second core, a forked process
+# draws the first two (the largest) while this one draws the rest; the child inherits the comparison from this
+# module (nothing large is pickled, only the PNG bytes come back), and the bytes are the same wherever drawn.
+_CHILD_FIGURES = (0, 1)
+_SHARED: dict[str, Any] = {}
+
+
+def _draw_shared(indices: tuple[int, ...]) -> tuple[Any, ...]:
+    from robotol.paper.figures import paper_figures
+
+    return paper_figures(_SHARED["comparison"], indices)
+
+
+def _drawn_figures(arguments: argparse.Namespace, comparison: Any) -> tuple[Any, ...] | None:
+    """The report's figures, drawn on two cores when there are two and the options allow it; None: draw them here."""
+    from robotol.paper.figures import FIGURE_COUNT, paper_figures
+
+    local = getattr(arguments, "scheduler", None) is None and getattr(arguments, "workers", None) != 1
+    if not local or machine_cores() < 2 or "fork" not in multiprocessing.get_all_start_methods():
+        return None
+    _SHARED["comparison"] = comparison
+    try:
+        with concurrent.futures.ProcessPoolExecutor(1, mp_context=multiprocessing.get_context("fork")) as pool:
+            future = pool.submit(_draw_shared, _CHILD_FIGURES)
+            mine = paper_figures(comparison, [index for index in range(FIGURE_COUNT) if index not in _CHILD_FIGURES])
+            try:
+                theirs = future.result()
+            except concurrent.futures.process.BrokenProcessPool:  # the child died: draw its figures here
+                theirs = paper_figures(comparison, _CHILD_FIGURES)
+    finally:
+        _SHARED.clear()
+    return (*theirs, *mine)
+
+
 def run(arguments: argparse.Namespace) -> int:
     """Run the reproduction and write the report; print a summary (text) or results.json (json)."""
     _import_frozen("robotol.paper.report", "robotol.paper.reproduce", "robotol.paper.results_json")
@@ -83,9 +120,10 @@ def run(arguments: argparse.Namespace) -> int:
     # The paper's studies are small (under 10^6 evaluations): without --workers they run in this process.
     with study_executor(arguments, 0) as executor:
         comparison = reproduce_paper(seed=arguments.seed, executor=executor)
+    figures = _drawn_figures(arguments, comparison)
     # Only the writing happens with the staging directory in place (and the signal handlers installed).
     with atomic_directory(arguments.out, force=arguments.force, inputs=inputs) as staging:
-        written = write_paper_files(comparison, staging)
+        written = write_paper_files(comparison, staging, figures)
     if arguments.format == "json":
         print_json(paper_results(comparison))
     else:

@@ -9,6 +9,7 @@ layout).
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -174,21 +175,31 @@ def _three_sigma_figure(anomaly: Anomaly) -> tuple[str, str, MatplotlibFigure]:
     return "three_sigma", caption, figure
 
 
-def paper_matplotlib_figures(comparison: PaperComparison) -> tuple[tuple[str, str, MatplotlibFigure], ...]:
-    """The figures of the reproduction report as (name, caption, matplotlib figure), in report order, not drawn."""
+FIGURE_COUNT = 6
+"""The number of figures in the reproduction report."""
+
+
+def _figure(comparison: PaperComparison, index: int) -> tuple[str, str, MatplotlibFigure]:
     anomalies = {anomaly.number: anomaly for anomaly in comparison.anomalies}
-    return (
-        _case_figure(comparison.case_tables["1"]),
-        _case_figure(comparison.case_tables["3"]),
-        _case_figure(comparison.case_tables["4"]),
-        _anova_figure(comparison.anova_tables),
-        _residual_figure(anomalies[3]),
-        _three_sigma_figure(anomalies[7]),
-    )
+    if index < 3:
+        return _case_figure(comparison.case_tables[("1", "3", "4")[index]])
+    if index == 3:
+        return _anova_figure(comparison.anova_tables)
+    return _residual_figure(anomalies[3]) if index == 4 else _three_sigma_figure(anomalies[7])
 
 
-def paper_figures(comparison: PaperComparison) -> tuple[Figure, ...]:
-    """All figures of the reproduction report, in report order, rendered to PNG."""
+def paper_matplotlib_figures(
+    comparison: PaperComparison, indices: Sequence[int] | None = None
+) -> tuple[tuple[str, str, MatplotlibFigure], ...]:
+    """The figures of the reproduction report as (name, caption, matplotlib figure), in report order, not drawn
+    (only those at ``indices``, 0-based in report order, when given)."""
+    chosen = range(FIGURE_COUNT) if indices is None else indices
+    return tuple(_figure(comparison, index) for index in chosen)
+
+
+def paper_figures(comparison: PaperComparison, indices: Sequence[int] | None = None) -> tuple[Figure, ...]:
+    """The figures of the reproduction report, in report order, rendered to PNG (only those at ``indices``)."""
     return tuple(
-        Figure(name, caption, png_bytes(figure)) for name, caption, figure in paper_matplotlib_figures(comparison)
+        Figure(name, caption, png_bytes(figure))
+        for name, caption, figure in paper_matplotlib_figures(comparison, indices)
     )

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 import os
+from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
@@ -515,13 +516,17 @@ def paper_document(comparison: PaperComparison, figures: tuple[Figure, ...] | No
     return Document(_TITLE, tuple(blocks))
 
 
-def write_paper_files(comparison: PaperComparison, directory: str | os.PathLike[str]) -> tuple[Path, ...]:
+def write_paper_files(
+    comparison: PaperComparison, directory: str | os.PathLike[str], figures: Sequence[Figure] | None = None
+) -> tuple[Path, ...]:
     """Write ``report.md``, ``report.html``, ``results.json`` and ``figures/*.png`` into an existing ``directory``.
 
     The caller makes it atomic (``robotol.atomic.atomic_directory``); returns the files written, relative to it.
+    ``figures`` are the report's figures already drawn (:func:`robotol.paper.figures.paper_figures`, in report
+    order); by default they are drawn here.
     """
     root = Path(directory)
-    figures = paper_figures(comparison)
+    figures = paper_figures(comparison) if figures is None else tuple(figures)
     document = paper_document(comparison, figures)
     (root / FIGURE_DIRECTORY).mkdir(exist_ok=True)
     written = []
