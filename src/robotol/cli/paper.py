@@ -9,10 +9,8 @@ complete or not at all, and an existing non-empty one is refused unless ``--forc
 from __future__ import annotations
 
 import argparse
-import concurrent.futures
 import gc
 import importlib
-import multiprocessing
 import sys
 from typing import Any
 
@@ -85,6 +83,10 @@ def _draw_shared(indices: tuple[int, ...]) -> tuple[Any, ...]:
 
 def _drawn_figures(arguments: argparse.Namespace, comparison: Any) -> tuple[Any, ...] | None:
     """The report's figures, drawn on two cores when there are two and the options allow it; None: draw them here."""
+    # Imported here: every `robotol ... --help` imports this module to register the command.
+    import concurrent.futures
+    import multiprocessing
+
     from robotol.paper.figures import FIGURE_COUNT, paper_figures
 
     local = getattr(arguments, "scheduler", None) is None and getattr(arguments, "workers", None) != 1
