@@ -9,8 +9,8 @@ study_document(result, figures=None) -> Document, findings(result)
     The study report as a document model.
 Document, Heading, Paragraph, Bullets, TableBlock, FigureBlock, render_markdown, render_html
     The document model and its renderers (reusable by other reports).
-Figure, png_bytes, study_figures
-    Figures as PNG bytes (matplotlib Agg canvas).
+Figure, png_bytes, study_figures, warm_up_drawing
+    Figures as PNG bytes (matplotlib Agg canvas); ``warm_up_drawing()`` loads what the first figure would.
 Column, ResultTable, result_tables(result) -> tuple[ResultTable, ...], report_frames(result) -> dict
     A study result as the report's tables of raw values with units in the headers, or those tables as pandas
     frames by table name.
@@ -42,6 +42,7 @@ _PUBLIC = {
     "new_figure": "robotol.report.figures",
     "png_bytes": "robotol.report.figures",
     "study_figures": "robotol.report.figures",
+    "warm_up_drawing": "robotol.report.figures",
     "csv_cell": "robotol.report.format",
     "format_cell": "robotol.report.format",
     "format_number": "robotol.report.format",

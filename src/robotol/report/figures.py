@@ -2,7 +2,7 @@
 
 Public names: ``Figure`` (name, title, png), ``png_bytes(figure)``, ``sn_per_case_figure``,
 ``main_effects_figure``, ``anova_contributions_figure``, ``sn_per_pose_figure``, ``yield_figure``,
-``spec_distribution_figure``, ``study_figures(result)``.
+``spec_distribution_figure``, ``study_figures(result)``, ``warm_up_drawing()``.
 """
 
 from __future__ import annotations
@@ -59,6 +59,22 @@ def png_bytes(figure: MatplotlibFigure) -> bytes:
     buffer = io.BytesIO()
     figure.savefig(buffer, format="png", dpi=DPI, metadata={"Software": None}, pil_kwargs={"compress_level": 3})
     return buffer.getvalue()
+
+
+def warm_up_drawing() -> None:
+    """Render one small figure with a line, markers, a legend and titles, and throw it away.
+
+    The first figure a process draws also loads the font, the glyph caches and the PNG encoder (about 20 ms);
+    a process that will draw later can pay that while it waits.
+    """
+    figure = new_figure(figsize=(2.0, 1.5))
+    axes = figure.subplots()
+    axes.plot([0.0, 1.0], [0.0, 1.0], "o-", label="warm-up")
+    axes.legend()
+    axes.grid(alpha=0.3)
+    axes.set_title("warm-up")
+    figure.suptitle("warm-up")
+    png_bytes(figure)
 
 
 def sn_per_case_figure(result: StudyResult, response: str) -> Figure:
