@@ -1,8 +1,11 @@
 """Forward-kinematics throughput: robotol's numpy path against a fused compiled kernel, and the Robotics Toolbox.
 
-The fused kernel (``benchmarks/fused_fk.py``, numba, single-threaded) does the same DH-chain arithmetic in one
-compiled loop: the ratio robotol / fused says how close the batched numpy path comes to compiled code per core
-(target at least 0.7). The poses of both are compared (max |dT|, round-off only).
+The fused kernel (``benchmarks/fused_fk.py``, numba, single-threaded) does the whole DH-chain arithmetic in one
+compiled loop: the ratio robotol / fused says how close robotol comes to compiled code per core (target at least
+0.7), both with its compiled chain (``ROBOTOL_COMPILED=1``: numpy for the link terms, the chain loop compiled;
+what robotol runs by default, with numba installed, once a process has evaluated 5 x 10^6 chains) and with numpy
+only (``ROBOTOL_COMPILED=0``; robotol without numba). The poses are compared with the fused kernel's (max |dT|,
+round-off only) and robotol's two paths with each other (the same bits).
 
 Every sample is a different robot: its 24 DH parameters are the Puma 560's plus a per-sample normal deviation
 (0.1 mm on lengths, 0.05 deg on angles), at a per-sample random joint configuration. robotol evaluates the whole
@@ -31,7 +34,7 @@ import warnings
 
 import numpy as np
 
-from robotol.kinematics import forward_kinematics, load_robot
+from robotol.kinematics import compiled, forward_kinematics, load_robot
 
 LENGTH_SIGMA = 1e-4  # metres
 ANGLE_SIGMA = np.radians(0.05)
@@ -96,40 +99,66 @@ def _fused_kernel():
     return fused_forward_kinematics
 
 
+def _robotol_path(setting: str) -> None:
+    """Choose robotol's chain for the timings that follow: ``"1"`` compiled, ``"0"`` numpy only."""
+    os.environ["ROBOTOL_COMPILED"] = setting
+    compiled.reset_for_tests()
+
+
 def compare_fused(robot, sizes, seed: int, rounds: int) -> None:
-    """Both paths timed alternately, ``rounds`` times each, so that a machine busy with other work slows both
-    alike; the ratio of the best times and the median of the per-round ratios are printed. Both are one thread,
-    timed in this process's CPU time (``time.process_time``): on a quiet machine the wall time, on a busy one
-    without the time the process waited for a core."""
+    """robotol (its compiled chain, and its numpy-only path) and the fused kernel timed alternately, ``rounds``
+    times each, so that a machine busy with other work slows all alike; the ratios of the best times and the
+    medians of the per-round ratios are printed. All are one thread, timed in this process's CPU time
+    (``time.process_time``): on a quiet machine the wall time, on a busy one without the time the process
+    waited for a core."""
     import numba
 
     fused_forward_kinematics = _fused_kernel()
     joints, deviations = make_samples(robot, 2, seed)
     fused_forward_kinematics(robot, joints, deviations)  # compile
-    print(f"robotol numpy path vs a fused numba {numba.__version__} kernel of the same arithmetic (one core)")
+    for setting in ("1", "0"):  # load robotol's compiled chain (from numba's cache after the first run)
+        _robotol_path(setting)
+        forward_kinematics(robot, joints, deviations)
+    print(
+        f"robotol (compiled chain, ROBOTOL_COMPILED=1; numpy only, =0) vs a fused numba {numba.__version__} "
+        "kernel of the same arithmetic (one core)"
+    )
     print(f"timed alternately in CPU time, {rounds} rounds each; load average {os.getloadavg()[0]:.2f} at the start")
-    header = f"{'samples':>9} {'robotol /s':>12} {'fused /s':>12} {'ratio of best':>14} {'median ratio':>13}"
-    print(header + f" {'max |dT|':>9}")
+    header = f"{'samples':>9} {'path':>9} {'robotol /s':>12} {'fused /s':>12} {'ratio of best':>14}"
+    print(header + f" {'median ratio':>13} {'max |dT|':>9}")
     for size in sizes:
         joints, deviations = make_samples(robot, size, seed)
         repeats = max(1, 200_000 // size)  # calls per timing: long enough for the clock at small sizes
-        ours_times, fused_times = [], []
+        times: dict[str, list[float]] = {"1": [], "0": [], "fused": []}
+        poses = {}
         for _ in range(rounds):
-            start = time.process_time()
-            for _ in range(repeats):
-                pose = forward_kinematics(robot, joints, deviations)
-            ours_times.append((time.process_time() - start) / repeats)
+            for setting in ("1", "0"):
+                _robotol_path(setting)
+                start = time.process_time()
+                for _ in range(repeats):
+                    poses[setting] = forward_kinematics(robot, joints, deviations)
+                times[setting].append((time.process_time() - start) / repeats)
             start = time.process_time()
             for _ in range(repeats):
                 rotation, position = fused_forward_kinematics(robot, joints, deviations)
-            fused_times.append((time.process_time() - start) / repeats)
-        ours, fused = min(ours_times), min(fused_times)
-        ratios = [f / o for o, f in zip(ours_times, fused_times, strict=True)]
-        difference = max(float(np.abs(pose.rotation - rotation).max()), float(np.abs(pose.position - position).max()))
-        print(
-            f"{size:>9} {size / ours:>12.4g} {size / fused:>12.4g} {fused / ours:>13.2f}x"
-            f" {float(np.median(ratios)):>12.2f}x {difference:>9.1e}"
-        )
+            times["fused"].append((time.process_time() - start) / repeats)
+        fused = min(times["fused"])
+        for setting, name in (("1", "compiled"), ("0", "numpy")):
+            ours = min(times[setting])
+            ratios = [f / o for o, f in zip(times[setting], times["fused"], strict=True)]
+            pose = poses[setting]
+            difference = max(
+                float(np.abs(pose.rotation - rotation).max()), float(np.abs(pose.position - position).max())
+            )
+            print(
+                f"{size:>9} {name:>9} {size / ours:>12.4g} {size / fused:>12.4g} {fused / ours:>13.2f}x"
+                f" {float(np.median(ratios)):>12.2f}x {difference:>9.1e}"
+            )
+        same = np.array_equal(poses["1"].rotation, poses["0"].rotation)
+        same = same and np.array_equal(poses["1"].position, poses["0"].position)
+        print(f"{size:>9} robotol's two paths give {'the same bits' if same else 'DIFFERENT numbers'}")
+    os.environ.pop("ROBOTOL_COMPILED")
+    compiled.reset_for_tests()
     print("ratio = robotol's throughput over the fused kernel's (target at least 0.70x at every size)")
     print(f"load average {os.getloadavg()[0]:.2f} at the end")
 

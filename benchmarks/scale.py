@@ -8,9 +8,10 @@ evaluations by default. It runs (``robotol.study.run_study``) in this process (1
 ``ProcessPoolExecutor`` of ``--workers`` processes, and on a dask.distributed ``LocalCluster`` of ``--workers``
 processes x 1 thread on 127.0.0.1 (its ``Client.get_executor()``), each engine started afresh for each run and
 not timed. The cluster's workers are set up as docs/scale-out.md advises for compute-bound work: robotol
-imported when a worker starts (``preload``, as ``dask worker --preload robotol.evaluate``: a long-lived
-cluster's workers pay the import once, not in each run) and the workers' statistical profiler off (it wakes
-every 10 ms to sample the task's stack and takes the interpreter lock from the computing thread).
+imported when a worker starts (``preload``, as ``dask worker --preload robotol.evaluate.worker``: a long-lived
+cluster's workers pay the import once, not in each run), and the workers' statistical profiler off and their
+event-loop watchdog and system monitor slowed (1 s and 5 s instead of 20 ms and 0.5 s): each wakes the worker's
+event loop, which takes the interpreter lock from the computing thread.
 
 With ``--rounds N`` the three engines run one after the other N times, so that other work on the machine slows
 them alike; the medians are printed, and the pool and dask times are also compared round by round. The
@@ -77,14 +78,20 @@ def run_dask(path: Path, workers: int) -> tuple[float, str]:
     import distributed
 
     with (
-        dask.config.set({"distributed.worker.profile.enabled": False}),
+        dask.config.set(
+            {
+                "distributed.worker.profile.enabled": False,
+                "distributed.admin.tick.interval": "1s",
+                "distributed.admin.system-monitor.interval": "5s",
+            }
+        ),
         distributed.LocalCluster(
             n_workers=workers,
             threads_per_worker=1,
             processes=True,
             host="127.0.0.1",
             dashboard_address=None,
-            preload=["robotol.evaluate"],
+            preload=["robotol.evaluate.worker"],
         ) as cluster,
         distributed.Client(cluster) as client,
     ):

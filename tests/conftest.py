@@ -1,6 +1,13 @@
 """Suite-wide pytest settings."""
 
+import os
+
 import pytest
+
+# The numpy chain everywhere (subprocesses included), so that no test loads the compiled one halfway through by
+# the automatic rule (it would count in a memory or timing check); tests/kinematics/test_compiled_chain.py sets
+# the variable itself to check both paths and the rule.
+os.environ["ROBOTOL_COMPILED"] = "0"
 
 
 @pytest.hookimpl(tryfirst=True)

@@ -10,10 +10,11 @@ cases and samples. With several workers each task holds its own budget.
 
 Public names
 ------------
-``DEFAULT_MEMORY_BYTES``, ``KINEMATICS_CHUNK``, ``RETAINED_BYTES``, ``check_memory(memory_bytes)``,
-``bytes_per_evaluation(n_joints, parameters_per_joint=4)``, ``kinematics_bytes(n_joints, parameters_per_joint=4)``,
-``working_bytes(evaluations, n_joints, parameters_per_joint=4)``, ``rows_within(memory_bytes, row_bytes)``,
-``evaluations_within(memory_bytes, n_joints, parameters_per_joint=4)``, ``TaskPlan``,
+``DEFAULT_MEMORY_BYTES``, ``KINEMATICS_CHUNK``, ``RETAINED_BYTES``, ``ERROR_ONLY_BYTES``,
+``check_memory(memory_bytes)``, ``bytes_per_evaluation(n_joints, parameters_per_joint=4)``,
+``kinematics_bytes(n_joints, parameters_per_joint=4)``, ``working_bytes(evaluations, n_joints,
+parameters_per_joint=4)``, ``rows_within(memory_bytes, row_bytes)``, ``evaluations_within(memory_bytes, n_joints,
+parameters_per_joint=4, retained_bytes=RETAINED_BYTES)``, ``TaskPlan``,
 ``plan_tasks(cases, samples, poses, n_joints, memory_bytes, block, ...)``. ``parameters_per_joint`` is
 ``len(robot.parameter_kinds)``: 4 per DH link, 9 per URDF joint.
 """
@@ -37,6 +38,10 @@ enough that its working arrays stay in the CPU cache, large enough that numpy's 
 RETAINED_BYTES = 8 * 6
 """Bytes a task keeps per evaluation: the error and up to five arrays of the same size derived from it (square,
 fourth power, histogram bin indices and their offsets, the stored population)."""
+
+ERROR_ONLY_BYTES = 8 * 3
+"""Bytes a Monte Carlo task without population statistics (no ``[spec]``) keeps per evaluation: the error, and
+the contiguous copy of a block and its square."""
 
 
 def check_memory(memory_bytes: int) -> int:
@@ -71,10 +76,13 @@ def rows_within(memory_bytes: int, row_bytes: int) -> int:
     return max(1, check_memory(memory_bytes) // max(1, int(row_bytes)))
 
 
-def evaluations_within(memory_bytes: int, n_joints: int, parameters_per_joint: int = 4) -> int:
-    """The most evaluations one task may hold within ``memory_bytes`` (at least one kinematics chunk's worth)."""
+def evaluations_within(
+    memory_bytes: int, n_joints: int, parameters_per_joint: int = 4, retained_bytes: int = RETAINED_BYTES
+) -> int:
+    """The most evaluations one task may hold within ``memory_bytes`` (at least one kinematics chunk's worth),
+    keeping ``retained_bytes`` per evaluation."""
     free = check_memory(memory_bytes) - kinematics_bytes(n_joints, parameters_per_joint)
-    return max(KINEMATICS_CHUNK, free // RETAINED_BYTES)
+    return max(KINEMATICS_CHUNK, free // retained_bytes)
 
 
 @dataclass(frozen=True)
@@ -139,6 +147,7 @@ def plan_tasks(
     chunk_samples: int | None = None,
     min_tasks: int = 1,
     parameters_per_joint: int = 4,
+    retained_bytes: int = RETAINED_BYTES,
 ) -> TaskPlan:
     """Cut ``cases`` x ``samples`` x ``poses`` evaluations into tasks that each fit ``memory_bytes``.
 
@@ -147,7 +156,7 @@ def plan_tasks(
     workers have work). ``chunk_samples`` forces the samples per task (rounded up to whole blocks), still
     within the budget's pose and case cut.
     """
-    allowed = evaluations_within(memory_bytes, n_joints, parameters_per_joint)
+    allowed = evaluations_within(memory_bytes, n_joints, parameters_per_joint, retained_bytes)
     samples_in_block = min(block, samples)
     pose_chunk = _balanced(poses, allowed // samples_in_block)
     case_group = _balanced(cases, allowed // (samples_in_block * pose_chunk))

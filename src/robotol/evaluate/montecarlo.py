@@ -45,7 +45,14 @@ from robotol.design.factors import ToleranceCases, parameter_flat_indices
 from robotol.design.inner import InnerDesign
 from robotol.errors import RobotolError
 from robotol.evaluate.batch import evaluate_deviations, pose_range
-from robotol.evaluate.budget import DEFAULT_MEMORY_BYTES, TaskPlan, check_memory, plan_tasks
+from robotol.evaluate.budget import (
+    DEFAULT_MEMORY_BYTES,
+    ERROR_ONLY_BYTES,
+    RETAINED_BYTES,
+    TaskPlan,
+    check_memory,
+    plan_tasks,
+)
 from robotol.evaluate.distributions import check_distribution, standard_multipliers
 from robotol.evaluate.engine import executor_workers, run_tasks
 from robotol.evaluate.population import (
@@ -74,10 +81,12 @@ def chunk_plan(
     samples: int | None = None,
     min_tasks: int = 1,
     parameters_per_joint: int = 4,
+    population: bool = True,
 ) -> TaskPlan:
     """The task plan of a Monte Carlo run (:func:`robotol.evaluate.budget.plan_tasks` with :data:`BLOCK_SAMPLES`).
 
-    ``samples`` defaults to a number large enough that the plan is limited by the budget alone.
+    ``samples`` defaults to a number large enough that the plan is limited by the budget alone. Without
+    ``population`` statistics a task keeps fewer arrays per evaluation, so it may hold more of them.
     """
     total = samples if samples is not None else BLOCK_SAMPLES * 2**20
     return plan_tasks(
@@ -90,6 +99,7 @@ def chunk_plan(
         chunk_samples=chunk_samples,
         min_tasks=min_tasks,
         parameters_per_joint=parameters_per_joint,
+        retained_bytes=RETAINED_BYTES if population else ERROR_ONLY_BYTES,
     )
 
 
@@ -304,6 +314,7 @@ def montecarlo_estimate(
         samples=samples,
         min_tasks=4 * executor_workers(executor) if executor is not None else 1,
         parameters_per_joint=len(robot.parameter_kinds),
+        population=limit is not None,
     )
     sums = np.zeros((3, case_count, poses.count))  # sum of y, y^2, y^4
     population = None

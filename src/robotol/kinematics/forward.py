@@ -13,6 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from robotol.errors import KinematicsError
+from robotol.kinematics.compiled import compiled_chain
 from robotol.kinematics.placement import axis_rotations, frame_deviations, rotations_from_rpy, tilted_axes
 from robotol.kinematics.robot import FRAME_KINDS, FRAMES, URDF_KINDS, Robot
 
@@ -535,6 +536,15 @@ def cos_sin(angle: np.ndarray, scratch: Scratch | None = None) -> tuple[np.ndarr
     return cosine, tangent
 
 
+def _link_rows(term: np.ndarray, n: int, m: int) -> np.ndarray:
+    """A link term as (n, m) for the compiled chain: a view (a term that is the same for every evaluation, (n,),
+    repeated along m with a zero stride: the kernel only reads it)."""
+    if term.ndim == 2:
+        return term
+    row = np.array(term, dtype=float)
+    return np.lib.stride_tricks.as_strided(row, (n, m), (row.strides[0], 0))
+
+
 def _chain_end(
     robot: Robot, terms: tuple[np.ndarray, ...], frames: np.ndarray | None, scratch: Scratch
 ) -> tuple[np.ndarray, ...]:
@@ -551,8 +561,12 @@ def _chain_end(
     c0, c1, c2, p = (scratch.array(name, (3, m)) for name in ("c0", "c1", "c2", "p"))
     for column, target in enumerate((c0, c1, c2, p)):
         target[...] = base[:3, column, None] if base.ndim == 2 else base[:, :3, column].T
-    x, y, work = (scratch.array(name, (3, m)) for name in ("x", "y", "work"))
     standard = robot.convention == "standard"
+    kernel = compiled_chain(m) if base.ndim == 2 else None
+    if kernel is not None:
+        kernel(standard, np.array(base, dtype=float), *(_link_rows(term, n, m) for term in terms), c0, c1, c2, p)
+        n = 0  # the compiled loop has applied every link
+    x, y, work = (scratch.array(name, (3, m)) for name in ("x", "y", "work"))
     for link in range(n):
         ct, st, ca, sa = cos_theta[link], sin_theta[link], cos_alpha[link], sin_alpha[link]
         if standard:

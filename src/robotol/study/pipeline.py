@@ -28,6 +28,7 @@ from robotol.evaluate.montecarlo import montecarlo_estimate
 from robotol.evaluate.population import PopulationStatistics
 from robotol.evaluate.results import AnalyticEstimate, MonteCarloEstimate, TaguchiEstimate
 from robotol.evaluate.taguchi import taguchi_estimate
+from robotol.kinematics.compiled import COMPILE_AFTER, load_compiled_chain
 from robotol.options import PoseAggregate
 from robotol.study.config.loader import StudyFile, read_study, study_from_config
 from robotol.study.config.schema import StudyConfig
@@ -404,7 +405,12 @@ def run_study(
     resolved = load_study(path_or_config)
     # The optimisation problem is built first: a target that cannot apply is refused before the long run.
     problem = optimization_problem(resolved)
-    tracker = _Progress(progress, planned_evaluations(resolved))
+    planned = planned_evaluations(resolved)
+    tracker = _Progress(progress, planned)
+    if planned >= COMPILE_AFTER:
+        # A large study loads the compiled chain (when numba is installed) before its first evaluation, and before
+        # a process pool forks its workers, which then inherit it: the same numbers, sooner.
+        load_compiled_chain()
     populations: dict[str, PopulationStatistics] = {}
     estimates = tuple(
         _estimate(resolved, estimator, response, tracker, populations=populations, executor=executor)
