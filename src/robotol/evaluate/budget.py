@@ -14,7 +14,7 @@ Public names
 ``check_memory(memory_bytes)``, ``bytes_per_evaluation(n_joints, parameters_per_joint=4)``,
 ``kinematics_bytes(n_joints, parameters_per_joint=4)``, ``working_bytes(evaluations, n_joints,
 parameters_per_joint=4)``, ``rows_within(memory_bytes, row_bytes)``, ``evaluations_within(memory_bytes, n_joints,
-parameters_per_joint=4, retained_bytes=RETAINED_BYTES)``, ``TaskPlan``,
+parameters_per_joint=4, retained_bytes=RETAINED_BYTES, fixed_bytes=0)``, ``SUM_SLICE_EVALUATIONS``, ``TaskPlan``,
 ``plan_tasks(cases, samples, poses, n_joints, memory_bytes, block, ...)``. ``parameters_per_joint`` is
 ``len(robot.parameter_kinds)``: 4 per DH link, 9 per URDF joint.
 """
@@ -39,9 +39,12 @@ RETAINED_BYTES = 8 * 6
 """Bytes a task keeps per evaluation: the error and up to five arrays of the same size derived from it (square,
 fourth power, histogram bin indices and their offsets, the stored population)."""
 
-ERROR_ONLY_BYTES = 8 * 3
-"""Bytes a Monte Carlo task without population statistics (no ``[spec]``) keeps per evaluation: the error, and
-the contiguous copy of a block and its square."""
+ERROR_ONLY_BYTES = 8
+"""Bytes a Monte Carlo task without population statistics (no ``[spec]``) keeps per evaluation: the error. It sums
+the errors a slice of :data:`SUM_SLICE_EVALUATIONS` at a time (a copy and its square: a fixed 4 MiB)."""
+
+SUM_SLICE_EVALUATIONS = 4096 * 64
+"""Evaluations a Monte Carlo task without population statistics copies (and squares) at once to sum them."""
 
 
 def check_memory(memory_bytes: int) -> int:
@@ -77,11 +80,15 @@ def rows_within(memory_bytes: int, row_bytes: int) -> int:
 
 
 def evaluations_within(
-    memory_bytes: int, n_joints: int, parameters_per_joint: int = 4, retained_bytes: int = RETAINED_BYTES
+    memory_bytes: int,
+    n_joints: int,
+    parameters_per_joint: int = 4,
+    retained_bytes: int = RETAINED_BYTES,
+    fixed_bytes: int = 0,
 ) -> int:
     """The most evaluations one task may hold within ``memory_bytes`` (at least one kinematics chunk's worth),
-    keeping ``retained_bytes`` per evaluation."""
-    free = check_memory(memory_bytes) - kinematics_bytes(n_joints, parameters_per_joint)
+    keeping ``retained_bytes`` per evaluation beside one kinematics chunk and ``fixed_bytes`` of other work."""
+    free = check_memory(memory_bytes) - kinematics_bytes(n_joints, parameters_per_joint) - fixed_bytes
     return max(KINEMATICS_CHUNK, free // retained_bytes)
 
 
@@ -148,6 +155,7 @@ def plan_tasks(
     min_tasks: int = 1,
     parameters_per_joint: int = 4,
     retained_bytes: int = RETAINED_BYTES,
+    fixed_bytes: int = 0,
 ) -> TaskPlan:
     """Cut ``cases`` x ``samples`` x ``poses`` evaluations into tasks that each fit ``memory_bytes``.
 
@@ -156,7 +164,7 @@ def plan_tasks(
     workers have work). ``chunk_samples`` forces the samples per task (rounded up to whole blocks), still
     within the budget's pose and case cut.
     """
-    allowed = evaluations_within(memory_bytes, n_joints, parameters_per_joint, retained_bytes)
+    allowed = evaluations_within(memory_bytes, n_joints, parameters_per_joint, retained_bytes, fixed_bytes)
     samples_in_block = min(block, samples)
     pose_chunk = _balanced(poses, allowed // samples_in_block)
     case_group = _balanced(cases, allowed // (samples_in_block * pose_chunk))

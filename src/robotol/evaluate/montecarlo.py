@@ -49,6 +49,7 @@ from robotol.evaluate.budget import (
     DEFAULT_MEMORY_BYTES,
     ERROR_ONLY_BYTES,
     RETAINED_BYTES,
+    SUM_SLICE_EVALUATIONS,
     TaskPlan,
     check_memory,
     plan_tasks,
@@ -100,6 +101,7 @@ def chunk_plan(
         min_tasks=min_tasks,
         parameters_per_joint=parameters_per_joint,
         retained_bytes=RETAINED_BYTES if population else ERROR_ONLY_BYTES,
+        fixed_bytes=0 if population else 2 * 8 * SUM_SLICE_EVALUATIONS,
     )
 
 
@@ -169,18 +171,31 @@ def _montecarlo_task(
     pieces = []
     offset = 0
     for position, count in enumerate(counts):
-        # One contiguous block, summed along its last axis: identical however the tasks were cut.
-        block = np.ascontiguousarray(np.moveaxis(errors[:, offset : offset + count, :], 1, -1))
-        square = block * block
-        np.sum(block, axis=-1, out=sums[position, 0])
-        np.sum(square, axis=-1, out=sums[position, 1])
-        square *= square
-        np.sum(square, axis=-1, out=sums[position, 2])
-        del square
-        if work.bins is not None:
+        # One contiguous block (cases, poses, samples), summed along its last axis: identical however the tasks
+        # were cut. Without population statistics the block is copied a slice at a time, one case and a few poses
+        # (the same rows, the same sums), so its copy and square are a fixed size (budget.SUM_SLICE_EVALUATIONS).
+        if work.bins is None:
+            poses_at_once = max(1, SUM_SLICE_EVALUATIONS // count)
+            for row in range(len(cases)):
+                for first in range(0, poses.count, poses_at_once):
+                    part = slice(first, first + poses_at_once)
+                    block = np.ascontiguousarray(errors[row, offset : offset + count, part].T)
+                    _sum_moments(block, sums[position, :, row, part])
+        else:
+            block = np.ascontiguousarray(np.moveaxis(errors[:, offset : offset + count, :], 1, -1))
+            _sum_moments(block, sums[position])
             pieces.append(population_piece(block, work.bins, spec_poses, store=work.store))
         offset += count
     return _TaskResult(sums=sums, pieces=tuple(pieces) if work.bins is not None else None)
+
+
+def _sum_moments(block: np.ndarray, out: np.ndarray) -> None:
+    """The sums of y, y^2 and y^4 along the last axis of ``block`` into ``out[0]``, ``out[1]``, ``out[2]``."""
+    square = block * block
+    np.sum(block, axis=-1, out=out[0])
+    np.sum(square, axis=-1, out=out[1])
+    square *= square
+    np.sum(square, axis=-1, out=out[2])
 
 
 class _Merge:
