@@ -257,3 +257,47 @@ def test_negative_seed_is_a_one_line_error(tmp_path, capsys):
     error = capsys.readouterr().err
     assert error == "robotol: error: Monte Carlo seed -1: expected an integer from 0 to 2^63 - 1\n"
     assert not (tmp_path / "out").exists() and list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads the process table from /proc")
+def test_killing_the_command_leaves_no_process_behind(tmp_path):
+    import os
+    import signal
+    import subprocess
+    import time
+
+    from robotol.cli._engine import machine_cores
+
+    if machine_cores() < 2:
+        pytest.skip("one core: robotol paper starts no other process")
+    out = tmp_path / "out"
+    command = subprocess.Popen(
+        [sys.executable, "-m", "robotol", "paper", "--out", str(out)],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+
+    def children() -> list[int]:
+        found = []
+        for entry in os.listdir("/proc"):
+            if entry.isdigit():
+                try:
+                    with open(f"/proc/{entry}/cmdline", "rb") as file:
+                        if str(out).encode() in file.read():
+                            found.append(int(entry))
+                except OSError:
+                    continue
+        return [pid for pid in found if pid != command.pid]
+
+    deadline = time.monotonic() + 30
+    while not children() and command.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.01)
+    if command.poll() is not None:
+        pytest.skip("the command ended before its drawing process could be seen")
+    command.send_signal(signal.SIGKILL)  # no chance to shut its pool down
+    command.wait()
+    deadline = time.monotonic() + 10
+    while children() and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert children() == []
+    assert not out.exists()

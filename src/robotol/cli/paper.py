@@ -79,7 +79,8 @@ def _import_frozen(*modules: str) -> None:
 # studies; then it is sent the comparison (about 100 kB) and draws half of the figures while the helper draws the
 # other half. Only the comparison goes out and only PNG bytes come back; the bytes are the same wherever drawn.
 # Both ignore Ctrl-C (this process handles it and shuts them down); the helper is a daemon of the drawing process
-# (ended when that one ends) and ends by itself when its pipe closes (the drawing process died).
+# (ended when that one ends) and ends by itself when its pipe closes (the drawing process died); the drawing
+# process ends by itself when this one died without shutting it down (SIGTERM, SIGKILL).
 _HELPER_FIGURES = (0, 1, 5)
 _HELPER: dict[str, Any] = {}
 _DRAWING_MODULES = ("matplotlib.figure", "matplotlib.backends.backend_agg", "robotol.paper.figures")
@@ -96,9 +97,9 @@ def _helper_main(connection: Any, other_end: Any) -> None:
     other_end.close()  # so that the pipe closes when the drawing process ends
     try:
         comparison, indices = connection.recv()
-    except EOFError:
+        connection.send(_draw(comparison, indices))
+    except (EOFError, OSError):  # the drawing process ended first: nobody waits for these figures
         return
-    connection.send(_draw(comparison, indices))
 
 
 def _prepare_drawing() -> None:
@@ -117,6 +118,22 @@ def _prepare_drawing() -> None:
     helper.start()
     theirs.close()
     _HELPER["connection"] = mine
+
+
+def _end_with_parent(parent: int) -> None:
+    """End this process soon after ``parent``, the process that started it, ends (killed by SIGTERM or SIGKILL,
+    it cannot shut its pool down): a thread watches for the parent to change, from the moment the drawing process
+    starts. The helper then ends as its pipe closes."""
+    import os
+    import threading
+    import time
+
+    def watch() -> None:
+        while os.getppid() == parent:
+            time.sleep(0.2)
+        os._exit(1)
+
+    threading.Thread(target=watch, name="robotol-end-with-parent", daemon=True).start()
 
 
 def _draw_with_helper(comparison: Any) -> tuple[Any, ...]:
@@ -149,12 +166,15 @@ def _drawing_process(arguments: argparse.Namespace) -> Iterator[concurrent.futur
     # Imported here: every `robotol ... --help` imports this module to register the command.
     import concurrent.futures
     import multiprocessing
+    import os
 
     local = getattr(arguments, "scheduler", None) is None and getattr(arguments, "workers", None) != 1
     if not local or machine_cores() < 2 or "fork" not in multiprocessing.get_all_start_methods():
         yield None
         return
-    pool = concurrent.futures.ProcessPoolExecutor(1, mp_context=multiprocessing.get_context("fork"))
+    pool = concurrent.futures.ProcessPoolExecutor(
+        1, mp_context=multiprocessing.get_context("fork"), initializer=_end_with_parent, initargs=(os.getpid(),)
+    )
     try:
         pool.submit(_prepare_drawing)
         yield pool

@@ -162,7 +162,8 @@ def plan_tasks(
     A task is first made as wide as possible over poses (then cases) for one block; if a whole block of every
     case and pose fits, it takes several blocks, but no more than leaves ``min_tasks`` tasks (so that that many
     workers have work). ``chunk_samples`` forces the samples per task (rounded up to whole blocks), still
-    within the budget's pose and case cut.
+    within the budget's pose and case cut. A task holds ``retained_bytes`` per evaluation and ``fixed_bytes``
+    beside one kinematics chunk.
     """
     allowed = evaluations_within(memory_bytes, n_joints, parameters_per_joint, retained_bytes, fixed_bytes)
     samples_in_block = min(block, samples)

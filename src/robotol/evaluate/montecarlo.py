@@ -40,7 +40,6 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import special
 
-from robotol.design.experiment import scaled_deviations
 from robotol.design.factors import ToleranceCases, parameter_flat_indices
 from robotol.design.inner import InnerDesign
 from robotol.errors import RobotolError
@@ -67,6 +66,9 @@ from robotol.evaluate.poses import NominalPoses
 from robotol.evaluate.responses import check_response, response_unit
 from robotol.evaluate.results import MonteCarloEstimate
 from robotol.evaluate.sn import sn_from_mean_square
+from robotol.kinematics.robot import FRAME_KINDS, FRAMES, Robot
+
+_FRAME_PARAMETERS = len(FRAMES) * len(FRAME_KINDS)
 
 BLOCK_SAMPLES = 4096
 """Samples per random-number block; the unit of chunking and of summation."""
@@ -83,11 +85,14 @@ def chunk_plan(
     min_tasks: int = 1,
     parameters_per_joint: int = 4,
     population: bool = True,
+    draws_per_sample: int = 0,
 ) -> TaskPlan:
     """The task plan of a Monte Carlo run (:func:`robotol.evaluate.budget.plan_tasks` with :data:`BLOCK_SAMPLES`).
 
     ``samples`` defaults to a number large enough that the plan is limited by the budget alone. Without
     ``population`` statistics a task keeps fewer arrays per evaluation, so it may hold more of them.
+    ``draws_per_sample``: the random numbers of a sample (the factors, times the cases without common random
+    numbers); a task holds one block of them.
     """
     total = samples if samples is not None else BLOCK_SAMPLES * 2**20
     return plan_tasks(
@@ -101,7 +106,9 @@ def chunk_plan(
         min_tasks=min_tasks,
         parameters_per_joint=parameters_per_joint,
         retained_bytes=RETAINED_BYTES if population else ERROR_ONLY_BYTES,
-        fixed_bytes=0 if population else 2 * 8 * SUM_SLICE_EVALUATIONS,
+        # A block's draws and deviation sets (every parameter), and without population statistics the summed slice.
+        fixed_bytes=8 * BLOCK_SAMPLES * (draws_per_sample + n_joints * parameters_per_joint + _FRAME_PARAMETERS)
+        + (0 if population else 2 * 8 * SUM_SLICE_EVALUATIONS),
     )
 
 
@@ -123,7 +130,7 @@ def _block_draws(
 class _Work:
     """What every task of one Monte Carlo run shares (pickled to the workers with each task)."""
 
-    robot: object
+    robot: Robot
     tolerances: np.ndarray
     indices: np.ndarray
     samples: int
@@ -151,22 +158,28 @@ def _montecarlo_task(
     """Evaluate sample ``blocks`` of ``cases`` at ``poses`` and reduce each block on its own."""
     counts = [min(BLOCK_SAMPLES, work.samples - block * BLOCK_SAMPLES) for block in blocks]
     factors = work.tolerances.shape[1]
-    draws = [
-        _block_draws(work.seed, block, count, factors, cases, work.common, work.distribution, work.k)
-        for block, count in zip(blocks, counts, strict=True)
-    ]
-    multipliers = np.concatenate(draws, axis=0 if work.common else 1)
     tolerances = work.tolerances[cases.start : cases.stop, np.newaxis, :]
-    # One case at a time: the flat deviation sets hold every parameter of the robot (toleranced or not), several
-    # times the task's errors, so all cases at once would exceed the budget (and page-fault a fresh array each
-    # task). Each evaluation is element-wise, so the errors are those of one call on all cases.
-    errors = np.empty((len(cases), multipliers.shape[-2], poses.count))
-    for row in range(len(cases)):
-        deviations = scaled_deviations(
-            work.robot, work.indices, tolerances[row], multipliers if work.common else multipliers[row]
-        )
-        errors[row] = evaluate_deviations(work.robot, poses, deviations, work.response, work.orientation_metric)
-        del deviations
+    # One block and one case at a time: a flat deviation set holds every parameter of the robot (toleranced or
+    # not), so the sets of a whole task would outweigh its errors. One block's draws, and its sets in one array,
+    # zero but for the toleranced columns, which each (block, case) overwrites (the values of
+    # scaled_deviations). Each evaluation is element-wise, so the errors are those of one call on everything.
+    errors = np.empty((len(cases), sum(counts), poses.count))
+    deviations = np.zeros((max(counts), work.robot.parameter_count))
+    offset = 0
+    for block_number, count in zip(blocks, counts, strict=True):
+        draws = _block_draws(work.seed, block_number, count, factors, cases, work.common, work.distribution, work.k)
+        block_deviations = deviations[:count]
+        for row in range(len(cases)):
+            block_deviations[:, work.indices] = np.multiply(draws if work.common else draws[row], tolerances[row])
+            evaluate_deviations(
+                work.robot,
+                poses,
+                block_deviations,
+                work.response,
+                work.orientation_metric,
+                out=errors[row, offset : offset + count],
+            )
+        offset += count
     sums = np.empty((len(counts), 3, len(cases), poses.count))
     pieces = []
     offset = 0
@@ -330,6 +343,7 @@ def montecarlo_estimate(
         min_tasks=4 * executor_workers(executor) if executor is not None else 1,
         parameters_per_joint=len(robot.parameter_kinds),
         population=limit is not None,
+        draws_per_sample=tolerances.shape[1] * (1 if common_random_numbers else case_count),
     )
     sums = np.zeros((3, case_count, poses.count))  # sum of y, y^2, y^4
     population = None

@@ -69,6 +69,7 @@ def load_compiled_chain() -> bool:
 
 
 def _load() -> Callable[..., None] | None:
+    """The compiled chain, or None when numba is missing or cannot compile it (the numpy chain then runs)."""
     try:
         import numba
     except ImportError:
@@ -76,7 +77,12 @@ def _load() -> Callable[..., None] | None:
     signature = "void(boolean, float64[:, :], float64[:, :], float64[:, :], float64[:, :], float64[:, :], " + (
         "float64[:, :], float64[:, :], float64[:, :], float64[:, :], float64[:, :], float64[:, :])"
     )
-    return numba.njit(signature, cache=True, nogil=True)(_chain)
+    for cache in (True, False):  # no writable cache directory (a read-only install, no home): compile each time
+        try:
+            return numba.njit(signature, cache=cache, nogil=True)(_chain)
+        except Exception:  # a broken numba install must not stop a study that numpy can run
+            continue
+    return None
 
 
 def _chain(standard, base, cos_theta, sin_theta, cos_alpha, sin_alpha, d, a, c0, c1, c2, p):  # pragma: no cover

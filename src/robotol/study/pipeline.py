@@ -407,9 +407,11 @@ def run_study(
     problem = optimization_problem(resolved)
     planned = planned_evaluations(resolved)
     tracker = _Progress(progress, planned)
-    if planned >= COMPILE_AFTER:
-        # A large study loads the compiled chain (when numba is installed) before its first evaluation, and before
-        # a process pool forks its workers, which then inherit it: the same numbers, sooner.
+    local = executor is None or isinstance(executor, concurrent.futures.ProcessPoolExecutor)
+    if planned >= COMPILE_AFTER and local and resolved.robot.convention != "urdf":
+        # A large study of a DH robot loads the compiled chain (when numba is installed) before its first
+        # evaluation here, and before a process pool forks its workers, which then inherit it: the same numbers,
+        # sooner. (Remote workers load it themselves: robotol.evaluate.worker.)
         load_compiled_chain()
     populations: dict[str, PopulationStatistics] = {}
     estimates = tuple(
