@@ -104,3 +104,40 @@ def test_montecarlo_deviation_sets_are_held_within_the_budget():
     finally:
         tracemalloc.stop()
     assert peak < budget, peak / budget
+
+
+@pytest.mark.parametrize(
+    ("name", "case_count", "pose_count", "mebibytes", "common"),
+    [("planar2", 1, 1, 16, True), ("puma560", 1, 4, 32, True), ("puma560", 4, 4, 32, False)],
+)
+def test_a_montecarlo_task_that_fills_its_plan_stays_within_the_budget(name, case_count, pose_count, mebibytes, common):
+    # Few cases x poses: what a task holds per sample (draws, deviation sets of every parameter) outweighs its
+    # errors unless it is bounded by a block.
+    from robotol.evaluate.montecarlo import chunk_plan
+
+    robot = load_robot(name)
+    low, high = robot.joint_limits.T
+    poses = joint_poses(robot, np.random.default_rng(1).uniform(low, high, size=(pose_count, robot.n_joints)))
+    parameters = ("a1", "a2", "theta1") if name == "planar2" else ("a2", "d3", "theta2")
+    cases = ToleranceCases(parameters, np.full((case_count, 3), 1e-4))
+    budget = mebibytes * 2**20
+    plan = chunk_plan(
+        case_count,
+        pose_count,
+        robot.n_joints,
+        budget,
+        samples=10**8,
+        population=False,
+        draws_per_sample=3 * (1 if common else case_count),
+    )
+    samples = plan.blocks_per_task * BLOCK_SAMPLES  # one task, as large as the plan allows
+    assert samples >= 30 * BLOCK_SAMPLES
+    tracemalloc.start()
+    try:
+        montecarlo_estimate(
+            robot, cases, poses, samples=samples, seed=1, memory_bytes=budget, common_random_numbers=common
+        )
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    assert peak < budget
