@@ -17,6 +17,10 @@ batch in one call. The toolbox has no batched form over parameters, so a user mu
 both are timed (``construct`` is so slow that it runs on the first ``--construct-samples`` samples only, and its
 throughput is quoted per sample). The results are cross-checked: the toolbox's poses must equal robotol's.
 
+A second comparison times robotol's whole Monte Carlo loop (``montecarlo_estimate`` in one process: draws,
+deviation sets, kinematics, errors, sums) against a fused numba loop of the same arithmetic (numba's own normal
+generator), both ways again.
+
 The toolbox comparison runs when roboticstoolbox-python is installed (otherwise it is skipped, said so), for
 example::
 
@@ -99,6 +103,60 @@ def _fused_kernel():
     return fused_forward_kinematics
 
 
+def compare_montecarlo(robot, samples: int, rounds: int) -> None:
+    """robotol's Monte Carlo loop (``montecarlo_estimate``: draws, deviation sets, kinematics, errors, sums, in this
+    process) against a fused numba loop of the same arithmetic (``fused_fk.fused_montecarlo_mean_square``), timed
+    alternately in CPU time: 8 cases of 3 toleranced parameters at one pose, position error."""
+    import sys
+    from pathlib import Path
+
+    from robotol.design.factors import ToleranceCases, parameter_flat_indices
+    from robotol.evaluate import joint_poses, montecarlo_estimate
+
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    from fused_fk import fused_montecarlo_mean_square
+
+    parameters = ("a2", "d3", "theta2")
+    levels = np.array([[(case >> bit) & 1 for bit in (2, 1, 0)] for case in range(8)])
+    tolerances = np.where(levels == 0, 1.0, 2.0) * np.array([1e-4, 1e-4, np.radians(0.01)])
+    cases = ToleranceCases(parameters, tolerances)
+    joints = np.radians([10.0, -40.0, 60.0, 20.0, 30.0, 40.0])
+    poses = joint_poses(robot, joints[None])
+    indices = parameter_flat_indices(robot, parameters)
+    fused_montecarlo_mean_square(robot, joints, indices, tolerances, poses.position[0], 16, 0)  # compile
+    print(
+        f"Monte Carlo loop: robotol's montecarlo_estimate against a fused numba loop of the same arithmetic "
+        f"(puma560, 8 cases x {samples} samples, 1 pose, position; one core, CPU time, {rounds} rounds)"
+    )
+    header = f"{'path':>9} {'robotol /s':>12} {'fused /s':>12} {'ratio of best':>14} {'median ratio':>13}"
+    print(header + f" {'S/N case 1 (dB)':>26}")
+    times: dict[str, list[float]] = {"1": [], "0": [], "fused": []}
+    sn = {}
+    evaluations = 8 * samples
+    for _ in range(rounds):
+        for setting in ("1", "0"):
+            _robotol_path(setting)
+            start = time.process_time()
+            estimate = montecarlo_estimate(robot, cases, poses, samples=samples, seed=3)
+            times[setting].append(time.process_time() - start)
+            sn[setting] = float(estimate.sn[0, 0])
+        start = time.process_time()
+        mean_square = fused_montecarlo_mean_square(robot, joints, indices, tolerances, poses.position[0], samples, 3)
+        times["fused"].append(time.process_time() - start)
+        sn["fused"] = float(-10.0 * np.log10(mean_square[0]))
+    fused = min(times["fused"])
+    for setting, name in (("1", "compiled"), ("0", "numpy")):
+        ours = min(times[setting])
+        ratios = [f / o for o, f in zip(times[setting], times["fused"], strict=True)]
+        print(
+            f"{name:>9} {evaluations / ours:>12.4g} {evaluations / fused:>12.4g} {fused / ours:>13.2f}x"
+            f" {float(np.median(ratios)):>12.2f}x {sn[setting]:>12.4f} vs {sn['fused']:.4f}"
+        )
+    os.environ.pop("ROBOTOL_COMPILED")
+    compiled.reset_for_tests()
+    print("(other random numbers: the S/N agree within the Monte Carlo error, about 0.01 dB here)")
+
+
 def _robotol_path(setting: str) -> None:
     """Choose robotol's chain for the timings that follow: ``"1"`` compiled, ``"0"`` numpy only."""
     os.environ["ROBOTOL_COMPILED"] = setting
@@ -170,11 +228,13 @@ def main() -> None:
     parser.add_argument("--toolbox-max-samples", type=int, default=None, help="cap the toolbox 'mutate' run")
     parser.add_argument("--seed", type=int, default=2024)
     parser.add_argument("--rounds", type=int, default=7, help="alternate timings of each path per size")
+    parser.add_argument("--montecarlo-samples", type=int, default=65_536, help="samples per case of the loop")
     arguments = parser.parse_args()
 
     warnings.filterwarnings("ignore")
     robot = load_robot("puma560")
     compare_fused(robot, arguments.sizes, arguments.seed, arguments.rounds)
+    compare_montecarlo(robot, arguments.montecarlo_samples, arguments.rounds)
     try:
         import roboticstoolbox as rtb
     except ImportError:
