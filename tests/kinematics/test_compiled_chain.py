@@ -156,3 +156,17 @@ def test_the_dask_preload_loads_the_compiled_chain_unless_told_not_to(monkeypatc
     monkeypatch.delenv("ROBOTOL_COMPILED")
     worker.dask_setup(None)
     assert loads == [1] and compiled.compiled_chain(1) == "kernel"
+
+
+def test_validate_calibrates_the_chain_a_large_run_will_use(monkeypatch):
+    from robotol.study import load_study, pipeline
+    from robotol.study.planning import plan_run
+
+    study = load_study(Path(__file__).resolve().parents[2] / "examples" / "two_link_optimize.toml")
+    loads = []
+    monkeypatch.setattr(pipeline, "load_compiled_chain", lambda: loads.append(1) or True)
+    plan_run(study, estimate_time=True)
+    assert loads == []  # a small study: numpy, as its run
+    monkeypatch.setattr(pipeline, "COMPILE_AFTER", 1)
+    plan_run(study, estimate_time=True)
+    assert loads == [1]

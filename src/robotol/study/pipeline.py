@@ -90,6 +90,14 @@ def memory_budget(resolved: ResolvedStudy) -> int:
     return section.memory_mib * 2**20
 
 
+def prepare_compiled_chain(resolved: ResolvedStudy, planned: int) -> None:
+    """Load the compiled DH chain in this process (when numba is installed and ``ROBOTOL_COMPILED`` is not 0) if
+    the study gains from it: a DH robot and at least :data:`robotol.kinematics.compiled.COMPILE_AFTER` planned
+    evaluations. The numbers are the same either way; the run is faster."""
+    if planned >= COMPILE_AFTER and resolved.robot.convention != "urdf":
+        load_compiled_chain()
+
+
 def planned_evaluations(resolved: ResolvedStudy) -> int:
     """The kinematics evaluations a run of ``resolved`` will make (for progress bars)."""
     cases = resolved.inner.cases
@@ -407,12 +415,10 @@ def run_study(
     problem = optimization_problem(resolved)
     planned = planned_evaluations(resolved)
     tracker = _Progress(progress, planned)
-    local = executor is None or isinstance(executor, concurrent.futures.ProcessPoolExecutor)
-    if planned >= COMPILE_AFTER and local and resolved.robot.convention != "urdf":
-        # A large study of a DH robot loads the compiled chain (when numba is installed) before its first
-        # evaluation here, and before a process pool forks its workers, which then inherit it: the same numbers,
-        # sooner. (Remote workers load it themselves: robotol.evaluate.worker.)
-        load_compiled_chain()
+    if executor is None or isinstance(executor, concurrent.futures.ProcessPoolExecutor):
+        # Here, and before a process pool forks its workers, which then inherit it. (Remote workers load it
+        # themselves: robotol.evaluate.worker.)
+        prepare_compiled_chain(resolved, planned)
     populations: dict[str, PopulationStatistics] = {}
     estimates = tuple(
         _estimate(resolved, estimator, response, tracker, populations=populations, executor=executor)

@@ -21,7 +21,7 @@ from robotol.design.factors import ToleranceCases
 from robotol.evaluate import montecarlo_estimate
 from robotol.evaluate.montecarlo import BLOCK_SAMPLES
 from robotol.evaluate.poses import NominalPoses
-from robotol.study.pipeline import memory_budget, planned_evaluations
+from robotol.study.pipeline import memory_budget, planned_evaluations, prepare_compiled_chain
 from robotol.study.resolve import ResolvedStudy
 
 ESTIMATE_ABOVE = 10**8
@@ -114,6 +114,7 @@ def plan_run(resolved: ResolvedStudy, *, workers: int = 1, estimate_time: bool |
     )
     if estimate_time is False or (estimate_time is None and evaluations <= ESTIMATE_ABOVE):
         return plan
+    prepare_compiled_chain(resolved, evaluations)  # calibrate the chain the run will use
     rate, spent = _calibration_rate(resolved)
     seconds = evaluations / rate
     if workers > 1:
