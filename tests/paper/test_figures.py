@@ -92,17 +92,17 @@ def test_case_figures_show_both_differences_against_the_print(drawn, comparison,
 def test_figures_drawn_on_two_cores_are_the_figures_drawn_here(comparison):
     import argparse
 
-    from robotol.cli import paper as paper_command
+    from robotol.cli import _paper_drawing as paper_command
     from robotol.cli._engine import machine_cores
 
     here = paper_figures(comparison)
-    with paper_command._drawing_process(argparse.Namespace(workers=None, scheduler=None)) as drawing:
+    with paper_command.drawing_process(argparse.Namespace(workers=None, scheduler=None)) as drawing:
         assert (drawing is None) == (machine_cores() < 2)
-        drawn = paper_command._drawn_figures(drawing, comparison)
+        drawn = paper_command.drawn_figures(drawing, comparison)
     assert [figure.name for figure in drawn] == [figure.name for figure in here]
     assert all(a == b for a, b in zip(drawn, here, strict=True))
     for options in (argparse.Namespace(workers=1, scheduler=None), argparse.Namespace(scheduler="tcp://x:1")):
-        with paper_command._drawing_process(options) as drawing:
+        with paper_command.drawing_process(options) as drawing:
             assert drawing is None
 
 
@@ -110,11 +110,11 @@ def test_a_drawing_process_that_died_leaves_the_figures_to_this_process(comparis
     import argparse
     import os
 
-    from robotol.cli import paper as paper_command
+    from robotol.cli import _paper_drawing as paper_command
 
-    with paper_command._drawing_process(argparse.Namespace(workers=None, scheduler=None)) as drawing:
+    with paper_command.drawing_process(argparse.Namespace(workers=None, scheduler=None)) as drawing:
         if drawing is None:
             pytest.skip("one core: the figures are drawn in this process anyway")
         drawing.submit(os._exit, 1)  # the drawing process dies
-        drawn = paper_command._drawn_figures(drawing, comparison)
+        drawn = paper_command.drawn_figures(drawing, comparison)
     assert all(a == b for a, b in zip(drawn, paper_figures(comparison), strict=True))
