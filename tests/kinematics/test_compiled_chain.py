@@ -170,3 +170,25 @@ def test_validate_calibrates_the_chain_a_large_run_will_use(monkeypatch):
     monkeypatch.setattr(pipeline, "COMPILE_AFTER", 1)
     plan_run(study, estimate_time=True)
     assert loads == [1]
+
+
+def test_a_process_pool_for_a_large_study_starts_its_workers_with_the_compiled_chain(monkeypatch):
+    import argparse
+
+    from robotol.cli import _engine
+
+    started = []
+
+    class Pool:
+        def __init__(self, max_workers, initializer=None):
+            started.append(initializer)
+
+        def shutdown(self, **options):
+            pass
+
+    monkeypatch.setattr("concurrent.futures.ProcessPoolExecutor", Pool)
+    options = argparse.Namespace(workers=2, scheduler=None)
+    for compiled_chain in (False, True):
+        with _engine.study_executor(options, 10**9, compiled_chain=compiled_chain):
+            pass
+    assert started == [None, compiled.load_compiled_chain]

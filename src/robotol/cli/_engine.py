@@ -68,9 +68,13 @@ def chosen_workers(arguments: argparse.Namespace, planned_evaluations: int) -> i
 
 @contextlib.contextmanager
 def study_executor(
-    arguments: argparse.Namespace, planned_evaluations: int
+    arguments: argparse.Namespace, planned_evaluations: int, *, compiled_chain: bool = False
 ) -> Iterator[concurrent.futures.Executor | None]:
-    """The executor the options ask for (``None``: run here), shut down on leaving; Ctrl-C cancels its tasks."""
+    """The executor the options ask for (``None``: run here), shut down on leaving; Ctrl-C cancels its tasks.
+
+    With ``compiled_chain`` each worker of a process pool loads the compiled DH chain as it starts (workers forked
+    after this process loaded it have it already; spawned ones, as on macOS, load it then).
+    """
     address = getattr(arguments, "scheduler", None)
     if address is not None:
         with _dask_executor(address) as executor:
@@ -82,7 +86,12 @@ def study_executor(
         return
     from concurrent.futures import ProcessPoolExecutor
 
-    pool = ProcessPoolExecutor(max_workers=workers)
+    if compiled_chain:
+        from robotol.kinematics.compiled import load_compiled_chain
+
+        pool = ProcessPoolExecutor(max_workers=workers, initializer=load_compiled_chain)
+    else:
+        pool = ProcessPoolExecutor(max_workers=workers)
     try:
         yield pool
     except BaseException:

@@ -51,12 +51,15 @@ def _run(arguments: argparse.Namespace) -> int:
     )
     from robotol.study import load_study, planned_evaluations, read_study
     from robotol.study.optimization import optimize_study
+    from robotol.study.pipeline import gains_from_compiled_chain
 
     # Resolved once: the worker-pool sizing and the run share it.
     resolved = load_study(read_study(arguments.study))
     progress = progress_for()
     try:
-        with study_executor(arguments, planned_evaluations(resolved)) as executor:
+        planned = planned_evaluations(resolved)
+        compiled = gains_from_compiled_chain(resolved, planned)
+        with study_executor(arguments, planned, compiled_chain=compiled) as executor:
             result = optimize_study(resolved, progress=progress, executor=executor)
     finally:
         # Also on Ctrl-C: the bar's line is ended before the interruption is reported.

@@ -72,6 +72,7 @@ def run_command(arguments: argparse.Namespace) -> int:
     from robotol.report.iso9283_report import iso9283_files, iso9283_json_data, iso9283_sentence
     from robotol.study import load_study, planned_evaluations, read_study, result_to_json_data, run_study
     from robotol.study.iso9283 import run_iso9283
+    from robotol.study.pipeline import gains_from_compiled_chain
 
     # The study is read first: its inputs are what --out must not hold. An output directory that cannot or must
     # not be written is refused before the (possibly long) run, not after it.
@@ -83,7 +84,9 @@ def run_command(arguments: argparse.Namespace) -> int:
     progress = progress_for()
     try:
         resolved = load_study(study)
-        with study_executor(arguments, planned_evaluations(resolved)) as executor:
+        planned = planned_evaluations(resolved)
+        compiled = gains_from_compiled_chain(resolved, planned)
+        with study_executor(arguments, planned, compiled_chain=compiled) as executor:
             result = run_study(resolved, progress=progress, executor=executor)
     finally:
         # Also on Ctrl-C: the bar's line is ended before the interruption is reported.

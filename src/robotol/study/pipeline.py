@@ -90,11 +90,17 @@ def memory_budget(resolved: ResolvedStudy) -> int:
     return section.memory_mib * 2**20
 
 
+def gains_from_compiled_chain(resolved: ResolvedStudy, planned: int) -> bool:
+    """Whether a study's run gains from the compiled DH chain: a DH robot and at least
+    :data:`robotol.kinematics.compiled.COMPILE_AFTER` planned evaluations."""
+    return planned >= COMPILE_AFTER and resolved.robot.convention != "urdf"
+
+
 def prepare_compiled_chain(resolved: ResolvedStudy, planned: int) -> None:
     """Load the compiled DH chain in this process (when numba is installed and ``ROBOTOL_COMPILED`` is not 0) if
-    the study gains from it: a DH robot and at least :data:`robotol.kinematics.compiled.COMPILE_AFTER` planned
-    evaluations. The numbers are the same either way; the run is faster."""
-    if planned >= COMPILE_AFTER and resolved.robot.convention != "urdf":
+    the study gains from it (:func:`gains_from_compiled_chain`). The numbers are the same either way; the run is
+    faster."""
+    if gains_from_compiled_chain(resolved, planned):
         load_compiled_chain()
 
 
