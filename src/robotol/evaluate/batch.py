@@ -57,7 +57,8 @@ def evaluate_deviations(
     for first_pose in range(0, poses.count, pose_step):
         part = pose_range(poses, first_pose, min(first_pose + pose_step, poses.count))
         nominal = np.ascontiguousarray(part.position.T)[:, np.newaxis, :]  # (3, 1, P)
-        nominal_rpy = np.ascontiguousarray(np.moveaxis(rpy_angles(part.rotation), -1, 0))[:, np.newaxis, :]
+        if rpy_only:
+            nominal_rpy = np.ascontiguousarray(np.moveaxis(rpy_angles(part.rotation), -1, 0))[:, np.newaxis, :]
         for start in range(0, flat.shape[0], rows):
             stop = min(start + rows, flat.shape[0])
             batch = flat[start:stop, np.newaxis]
