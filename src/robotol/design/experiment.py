@@ -29,7 +29,12 @@ from robotol.kinematics.robot import Robot
 
 
 def scaled_deviations(
-    robot, parameter_indices: np.ndarray, tolerances: np.ndarray, multipliers: np.ndarray
+    robot,
+    parameter_indices: np.ndarray,
+    tolerances: np.ndarray,
+    multipliers: np.ndarray,
+    *,
+    out: np.ndarray | None = None,
 ) -> np.ndarray:
     """Deviation sets from unit-free multipliers.
 
@@ -43,6 +48,9 @@ def scaled_deviations(
     multipliers : ndarray (..., F)
         Unit-free deviations (outer-array levels -1/0/+1, or standardised random draws); broadcast with
         ``tolerances``.
+    out : ndarray (..., N), optional
+        Written and returned instead of a new array: only the toleranced columns are written, so the others must
+        already be zero (a buffer reused for set after set of the same parameters).
 
     Returns
     -------
@@ -51,7 +59,7 @@ def scaled_deviations(
         the toleranced parameters, which hold ``multipliers * tolerances``.
     """
     scaled = np.multiply(multipliers, tolerances)
-    flat = np.zeros((*scaled.shape[:-1], robot.parameter_count))
+    flat = np.zeros((*scaled.shape[:-1], robot.parameter_count)) if out is None else out
     flat[..., parameter_indices] = scaled
     return flat
 

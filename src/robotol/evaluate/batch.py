@@ -27,6 +27,15 @@ def pose_range(poses: NominalPoses, start: int, stop: int) -> NominalPoses:
     )
 
 
+def _row_norm(rows: np.ndarray, out: np.ndarray) -> None:
+    """``sqrt(r0^2 + r1^2 + r2^2)`` of the three rows of ``rows`` into ``out``, summed in that order (the bits of
+    ``np.linalg.norm`` over a last axis of three); ``rows`` is overwritten."""
+    rows *= rows
+    np.add(rows[0], rows[1], out=out)
+    out += rows[2]
+    np.sqrt(out, out=out)
+
+
 def evaluate_deviations(
     robot,
     poses: NominalPoses,
@@ -68,10 +77,7 @@ def evaluate_deviations(
                 # (the same sums, in the same order, as robotol.kinematics.position_error).
                 difference = frame_columns(robot, part.joints, batch, scratch)[3]
                 difference -= nominal
-                difference *= difference
-                np.add(difference[0], difference[1], out=target)
-                target += difference[2]
-                np.sqrt(target, out=target)
+                _row_norm(difference, target)
             elif rpy_only:
                 # The rotation's first column and last row are all the angles need: no (..., 3, 3) matrices, and
                 # the arithmetic of robotol.kinematics.rpy_error_deg on contiguous rows (the same bits).
@@ -84,11 +90,7 @@ def evaluate_deviations(
                     )
                 )
                 angles -= nominal_rpy
-                difference = wrap_angle(angles)
-                difference *= difference
-                np.add(difference[0], difference[1], out=target)
-                target += difference[2]
-                np.sqrt(target, out=target)
+                _row_norm(wrap_angle(angles), target)
                 np.degrees(target, out=target)
             else:
                 pose_batch = forward_kinematics(robot, part.joints, batch, chunk_size=rows * pose_step)

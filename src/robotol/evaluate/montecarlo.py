@@ -40,6 +40,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import special
 
+from robotol.design.experiment import scaled_deviations
 from robotol.design.factors import ToleranceCases, parameter_flat_indices
 from robotol.design.inner import InnerDesign
 from robotol.errors import RobotolError
@@ -161,8 +162,8 @@ def _montecarlo_task(
     tolerances = work.tolerances[cases.start : cases.stop, np.newaxis, :]
     # One block and one case at a time: a flat deviation set holds every parameter of the robot (toleranced or
     # not), so the sets of a whole task would outweigh its errors. One block's draws, and its sets in one array,
-    # zero but for the toleranced columns, which each (block, case) overwrites (the values of
-    # scaled_deviations). Each evaluation is element-wise, so the errors are those of one call on everything.
+    # zero but for the toleranced columns, which each (block, case) overwrites. Each evaluation is element-wise,
+    # so the errors are those of one call on everything.
     errors = np.empty((len(cases), sum(counts), poses.count))
     deviations = np.zeros((max(counts), work.robot.parameter_count))
     offset = 0
@@ -170,7 +171,9 @@ def _montecarlo_task(
         draws = _block_draws(work.seed, block_number, count, factors, cases, work.common, work.distribution, work.k)
         block_deviations = deviations[:count]
         for row in range(len(cases)):
-            block_deviations[:, work.indices] = np.multiply(draws if work.common else draws[row], tolerances[row])
+            scaled_deviations(
+                work.robot, work.indices, tolerances[row], draws if work.common else draws[row], out=block_deviations
+            )
             evaluate_deviations(
                 work.robot,
                 poses,
